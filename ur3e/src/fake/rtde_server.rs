@@ -422,16 +422,23 @@ fn send_loop(
         // One package per output period, even when this thread woke late and missed the
         // period's first cycle (the controller sends "the most recent data").
         let slot = ses.output.as_ref().map(|(_, p)| s.tick / p);
-        if let (Some((recipe, _)), Some(slot)) = (&ses.output, slot)
+        if let (Some((recipe, period)), Some(slot)) = (&ses.output, slot)
             && !s.rtde_frozen
             && slot > last_slot
         {
             last_slot = slot;
+            // A package sent late (this thread woke after the period's first cycle) still
+            // carries the period's controller time, as a real controller's would: clients rely
+            // on timestamps exactly one period apart.
+            let slot_time_s = (slot * period) as f64 * DT;
             let values: Vec<Value> = recipe
                 .names
                 .iter()
                 .zip(&recipe.types)
-                .map(|(n, t)| output_value(n, *t, &s))
+                .map(|(n, t)| match n.as_str() {
+                    "timestamp" => Value::Double(slot_time_s),
+                    _ => output_value(n, *t, &s),
+                })
                 .collect();
             if let Ok(bytes) = recipe.encode(&values) {
                 out.extend(
