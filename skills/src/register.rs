@@ -9,9 +9,7 @@ type RegisterSkill = fn(&mut Registry) -> Result<(), DuplicateNode>;
 
 /// One registration function per skill (each skill's file exports its own). Adding a skill
 /// is one line here.
-const SKILLS: &[RegisterSkill] = &[
-    // detect_rope::register,
-];
+const SKILLS: &[RegisterSkill] = &[crate::basic::register];
 
 /// Register every crane skill.
 pub fn register(registry: &mut Registry) -> Result<(), DuplicateNode> {
