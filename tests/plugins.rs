@@ -297,15 +297,24 @@ fn crane_skills_from_the_plugin_equal_the_linked_in_ones() {
     let dir = tempfile::tempdir().unwrap();
     let report = |extra: &[&str]| {
         let file = dir.path().join("report.json");
-        let mut args = vec!["run", "trees/hello.xml", "--quiet", "--report", s(&file)];
+        // A tree of skills that move the simulated arm and the rope: the report's physics
+        // (tilt, forces, sim time, ticks) must come out the same from either library.
+        let mut args = vec![
+            "run",
+            "trees/basic_pull.xml",
+            "--quiet",
+            "--report",
+            s(&file),
+        ];
         args.extend_from_slice(extra);
         let (code, _, err) = hoist(&args);
         assert_eq!(code, 0, "{err}");
         let mut v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-        // Wall-clock dependent until runs go through the simulator's virtual clock.
-        for k in ["wall_time_s", "tree_time_s", "ticks"] {
-            v.as_object_mut().unwrap().remove(k);
+        // Wall-clock measurements differ between any two runs.
+        let summary = v["summary"].as_object_mut().expect("summary");
+        for k in ["wall_time_s", "planning_time_s"] {
+            summary.remove(k);
         }
         v
     };
