@@ -143,6 +143,8 @@ fn string_to_double(s: &str, en: &Enums) -> Result<f64, String> {
 /// A number as a double; an integer a double cannot hold exactly is refused (BT.CPP).
 fn num_of(v: &Value) -> Result<f64, String> {
     match v {
+        // Every integer up to 2^53 is exact as a double: the common case needs no check.
+        Value::Int(i) if i.unsigned_abs() <= 1 << 53 => Ok(*i as f64),
         Value::Int(i) => {
             let d = *i as f64;
             if d as i128 != i128::from(*i) {
