@@ -1,79 +1,26 @@
 //! The fake's dashboard server (port 29999), with the replies of UR's dashboard server
 //! documentation ("Dashboard Server e-Series, port 29999").
 
-use std::io::{BufRead, BufReader, Write};
-use std::net::{TcpListener, TcpStream};
+use std::net::TcpListener;
 use std::sync::Arc;
-use std::time::Duration;
 
+use crate::fake::line_server::{self, Handler, Reply};
 use crate::fake::program;
 use crate::fake::state::{Motion, Shared};
 use crate::rtde::{ControllerVersion, MessageLevel, RobotMode, RuntimeState, SafetyMode};
 
 pub fn serve(listener: TcpListener, shared: Arc<Shared>, version: ControllerVersion) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        {
-            let s = shared.lock();
-            if s.shutdown {
-                return;
-            }
-            if s.time_s < s.refuse_until_s {
-                continue;
-            }
-        }
-        let shared = Arc::clone(&shared);
-        let _ = std::thread::Builder::new()
-            .name("fake-ur-dashboard".into())
-            .spawn(move || connection(stream, shared, version));
-    }
-}
-
-fn connection(stream: TcpStream, shared: Arc<Shared>, version: ControllerVersion) {
-    let _ = stream.set_read_timeout(Some(Duration::from_millis(50)));
-    let Ok(mut writer) = stream.try_clone() else {
-        return;
-    };
-    let generation = shared.lock().drop_gen;
-    if writer
-        .write_all(b"Connected: Universal Robots Dashboard Server\n")
-        .is_err()
-    {
-        return;
-    }
-    let mut reader = BufReader::new(stream);
-    let mut line = String::new();
-    loop {
-        {
-            let s = shared.lock();
-            if s.shutdown || s.drop_gen != generation {
-                let _ = writer.shutdown(std::net::Shutdown::Both);
-                return;
-            }
-        }
-        match reader.read_line(&mut line) {
-            Ok(0) => return,
-            Ok(_) => {}
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                ) =>
-            {
-                continue;
-            }
-            Err(_) => return,
-        }
-        if !line.ends_with('\n') {
-            continue;
-        }
-        let command = line.trim().to_owned();
-        line.clear();
-        let answer = execute(&shared, &command, version);
-        if writer.write_all(format!("{answer}\n").as_bytes()).is_err() || command == "quit" {
-            return;
-        }
-    }
+    let handler: Handler = Arc::new(move |shared: &Arc<Shared>, command: &str| Reply {
+        text: execute(shared, command, version),
+        close: command == "quit",
+    });
+    line_server::serve(
+        listener,
+        shared,
+        "fake-ur-dashboard",
+        Some("Connected: Universal Robots Dashboard Server"),
+        handler,
+    );
 }
 
 /// The reply to one dashboard command.

@@ -1,30 +1,16 @@
 //! The fake's Robotiq URCap socket (port 63352): `SET`/`GET` lines against the simulated
 //! 2F-85 (see `crate::robotiq` for the protocol).
 
-use std::io::{BufRead, BufReader, Write};
-use std::net::{TcpListener, TcpStream};
+use std::net::TcpListener;
 use std::sync::Arc;
-use std::time::Duration;
 
+use crate::fake::line_server::{self, Handler, Reply};
 use crate::fake::state::Shared;
 
 pub fn serve(listener: TcpListener, shared: Arc<Shared>) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        {
-            let s = shared.lock();
-            if s.shutdown {
-                return;
-            }
-            if s.time_s < s.refuse_until_s {
-                continue;
-            }
-        }
-        let shared = Arc::clone(&shared);
-        let _ = std::thread::Builder::new()
-            .name("fake-robotiq".into())
-            .spawn(move || connection(stream, shared));
-    }
+    let handler: Handler =
+        Arc::new(|shared: &Arc<Shared>, line: &str| Reply::from(execute(shared, line)));
+    line_server::serve(listener, shared, "fake-robotiq", None, handler);
 }
 
 /// The reply to one line.
@@ -57,46 +43,5 @@ pub fn execute(shared: &Shared, line: &str) -> String {
             "ack".into()
         }
         _ => "?".into(),
-    }
-}
-
-fn connection(stream: TcpStream, shared: Arc<Shared>) {
-    let _ = stream.set_read_timeout(Some(Duration::from_millis(50)));
-    let _ = stream.set_nodelay(true);
-    let Ok(mut writer) = stream.try_clone() else {
-        return;
-    };
-    let generation = shared.lock().drop_gen;
-    let mut reader = BufReader::new(stream);
-    let mut line = String::new();
-    loop {
-        {
-            let s = shared.lock();
-            if s.shutdown || s.drop_gen != generation {
-                let _ = writer.shutdown(std::net::Shutdown::Both);
-                return;
-            }
-        }
-        match reader.read_line(&mut line) {
-            Ok(0) => return,
-            Ok(_) => {}
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                ) =>
-            {
-                continue;
-            }
-            Err(_) => return,
-        }
-        if !line.ends_with('\n') {
-            continue;
-        }
-        let answer = execute(&shared, line.trim());
-        line.clear();
-        if writer.write_all(format!("{answer}\n").as_bytes()).is_err() {
-            return;
-        }
     }
 }

@@ -7,6 +7,7 @@ mod controller;
 mod dashboard_server;
 mod gripper_server;
 pub mod kinematics;
+mod line_server;
 mod program;
 mod rtde_server;
 mod script_server;
