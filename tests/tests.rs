@@ -5,3 +5,5 @@ mod engine_cli;
 mod support;
 mod tree_files;
 mod validation;
+mod lift_scratch;
+mod lift_support;

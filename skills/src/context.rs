@@ -3,10 +3,11 @@
 
 use std::sync::{Arc, Mutex};
 
-use hoist_robot::{GraspSet, Robot, SceneBox, SharedBackend};
+use hoist_robot::{ArmId, GraspSet, Robot, SceneBox, SharedBackend};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::pulling::{PlanningTimes, Quality};
 use crate::tumble::PlateModel;
 
 /// The world knowledge and the connection the skills share. One per run.
@@ -43,6 +44,61 @@ pub struct PlateKnowledge {
 /// `pulls` and `tumble` sections (SPEC §7).
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct SkillLog {
-    pub pulls: Vec<serde_json::Value>,
+    /// One record per pulling action (Pull or Regrip), in order.
+    pub pulls: Vec<PullRecord>,
     pub tumble: Option<serde_json::Value>,
+}
+
+impl SkillLog {
+    /// The measured tilt after the last action that has none yet (DetectPlate calls this after
+    /// each action: the paper's re-recognition).
+    pub fn complete_last(&mut self, tilt_deg: f64) {
+        if let Some(r) = self.pulls.last_mut()
+            && r.tilt_after_deg.is_none()
+        {
+            r.tilt_after_deg = Some(tilt_deg);
+        }
+    }
+}
+
+/// What kind of pulling action a record is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PullKind {
+    /// The rope was pulled.
+    Pull,
+    /// No init-goal pair worked: the arm took hold of the rope at its initial pulling pose
+    /// without pulling.
+    Regrip,
+}
+
+/// One pulling action, as the report's `pulls` entries (SPEC §7) and the paper's Tables II–IV.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PullRecord {
+    pub arm: ArmId,
+    pub kind: PullKind,
+    /// Rope pulled in this action (mm): the growth of the rope's run from the guide sheave to
+    /// the grasping hand, measured from the arm's joints before and after. 0 for a regrip.
+    pub distance_mm: f64,
+    /// Largest hand force during the action (N), from the wrist force/torque sensor.
+    pub force_n: f64,
+    /// Tilt before the action (deg), as DetectPlate measured it.
+    pub tilt_before_deg: f64,
+    /// Tilt after the action (deg), as the next DetectPlate measured it.
+    pub tilt_after_deg: Option<f64>,
+    /// PredictAngle's tilt for the pull made (deg); none for a regrip.
+    pub predicted_tilt_deg: Option<f64>,
+    /// Where the pull ended (mm, world); for a regrip the initial grasp point.
+    pub goal_mm: [f64; 3],
+    /// The goal's qualities; none for a regrip.
+    pub q: Option<Quality>,
+    /// Planning time of the action (s): initial grasps, init-goal pairs, motion — including the
+    /// hand-over (SwitchArm) that prepared it.
+    pub planning_s: PlanningTimes,
+    /// Back-end clock when the action started and ended (s): the run assembly can look up
+    /// ground truth (the simulator's tilt) at these times.
+    pub start_s: f64,
+    pub end_s: f64,
+    /// The other arm was moved away from the lifted plate first (the paper's "Yes²").
+    pub moved_other_arm: bool,
 }

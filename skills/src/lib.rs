@@ -7,4 +7,16 @@
 
 pub mod context;
 pub mod perception;
+pub mod pulling;
+pub mod register;
 pub mod tumble;
+
+pub mod detect_plate;
+pub mod detect_rope;
+pub mod predict_angle;
+pub mod pull;
+pub mod regrip;
+pub mod score_goals;
+pub mod switch_arm;
+
+pub use register::register;

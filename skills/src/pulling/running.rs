@@ -1,0 +1,194 @@
+//! What SwitchArm, Pull and Regrip share as behaviour-tree nodes: reading their common ports,
+//! planning on start, polling the executor while RUNNING, halting, and remembering failures.
+
+use std::sync::Arc;
+
+use hoist_engine::{NodeError, PortDef, PortError, TickCtx};
+use hoist_robot::ArmId;
+
+use super::action::{ActionInput, ActionPlan, ActionSettings, Mode, plan_action};
+use super::error::PullingError;
+use super::exec::{Executor, Progress};
+use super::init_goal::InitGoalPairs;
+use super::memory::LiftMemory;
+use super::node_support::{Seeds, with_backend};
+use super::prediction::TiltPrediction;
+use super::world::measure;
+use crate::context::SkillContext;
+
+/// The ports every action node has besides its arm.
+pub fn common_ports() -> Vec<PortDef> {
+    vec![
+        PortDef::input::<InitGoalPairs>("pairs").doc("ScoreGoals' ranked init-goal pairs for the arm"),
+        PortDef::input::<TiltPrediction>("prediction")
+            .optional()
+            .doc("PredictAngle's prediction: pulls are shortened to stay below the threshold"),
+        PortDef::inout::<LiftMemory>("memory")
+            .optional()
+            .doc("the lift's memory: pulls made, invalidated grasp points"),
+        PortDef::input::<f64>("hand_force_max_n")
+            .default("30")
+            .doc("a hand force above this aborts the action (N)"),
+        PortDef::input::<f64>("pull_speed_mm_s")
+            .default("100")
+            .doc("hand speed of the pull (mm/s)"),
+        PortDef::input::<bool>("check_hand_over")
+            .default("true")
+            .doc("pass over pulls after which the other arm cannot take the rope (not the last pull)"),
+    ]
+}
+
+/// Inputs read on start.
+pub struct Inputs {
+    pub pairs: Arc<InitGoalPairs>,
+    pub prediction: Option<TiltPrediction>,
+    pub memory: Option<LiftMemory>,
+    pub force_limit_n: f64,
+    pub settings: ActionSettings,
+}
+
+fn opt<T: hoist_engine::PortValue>(t: &TickCtx<'_>, port: &str) -> Result<Option<T>, NodeError> {
+    match t.get_input_opt::<T>(port) {
+        Ok(v) => Ok(v),
+        Err(PortError::EntryNotSet { .. }) => Ok(None),
+        Err(e) => Err(e.into()),
+    }
+}
+
+impl Inputs {
+    pub fn read(t: &TickCtx<'_>, ctx: &SkillContext) -> Result<Inputs, NodeError> {
+        let mut settings = ActionSettings::new(ctx);
+        settings.motion.pull_speed_m_s = t.get_input::<f64>("pull_speed_mm_s")? * 1e-3;
+        settings.check_hand_over = t.get_input("check_hand_over")?;
+        Ok(Inputs {
+            pairs: t.get_input_arc::<InitGoalPairs>("pairs")?,
+            prediction: opt(t, "prediction")?,
+            // An unset memory is an empty one: the first action of a lift starts it.
+            memory: Some(opt::<LiftMemory>(t, "memory")?.unwrap_or_default()),
+            force_limit_n: t.get_input("hand_force_max_n")?,
+            settings,
+        })
+    }
+}
+
+/// An action being carried out.
+pub struct Running {
+    pub ctx: Arc<SkillContext>,
+    pub arm: ArmId,
+    pub inputs: Inputs,
+    pub plan: ActionPlan,
+    pub exec: Executor,
+    /// Back-end clock at the start (s).
+    pub started_s: f64,
+}
+
+/// Plan `mode` for `arm` and start it. On a planning failure the initial grasp point is
+/// invalidated in `memory` (paper §IV-D) and the error returned.
+pub fn start(
+    ctx: Arc<SkillContext>,
+    arm: ArmId,
+    mode: Mode,
+    mut inputs: Inputs,
+    seeds: &mut Seeds,
+) -> Result<Running, (PullingError, Option<LiftMemory>)> {
+    let m = match measure(&ctx.backend) {
+        Ok(m) => m,
+        Err(e) => return Err((e.into(), None)),
+    };
+    let tilt = inputs.pairs.tilt_deg.to_radians();
+    let planned = {
+        let inp = ActionInput {
+            ctx: &ctx,
+            measured: &m,
+            tilt,
+            pairs: &inputs.pairs,
+            prediction: inputs.prediction.as_ref(),
+            settings: &inputs.settings,
+            seed: seeds.next(),
+        };
+        plan_action(&inp, arm, mode)
+    };
+    match planned {
+        Ok(plan) => {
+            tracing::info!(
+                %arm,
+                ?mode,
+                steps = plan.steps.len(),
+                pair = ?plan.pair,
+                pull_mm = plan.pull_m * 1e3,
+                moved_other = plan.moved_other,
+                passed_over = %plan.passed_over,
+                "action planned in {:.1} ms",
+                plan.motion_s * 1e3
+            );
+            let exec = Executor::new(ctx.robot.clone(), plan.steps.clone(), inputs.force_limit_n);
+            Ok(Running {
+                started_s: m.now_s,
+                ctx,
+                arm,
+                inputs,
+                plan,
+                exec,
+            })
+        }
+        Err(e) => {
+            let memory = inputs.memory.take().map(|mut mem| {
+                if matches!(e, PullingError::NoPlan { .. }) {
+                    mem.invalidate(arm, inputs.pairs.init.center(), inputs.pairs.tilt_deg);
+                }
+                mem
+            });
+            Err((e, memory))
+        }
+    }
+}
+
+impl Running {
+    /// Poll the executor.
+    pub fn poll(&mut self) -> Result<Progress, PullingError> {
+        let exec = &mut self.exec;
+        with_backend(&self.ctx, |be| exec.poll(be))
+    }
+
+    /// Stop the arms of this action (grippers keep what they hold).
+    pub fn halt(&mut self) {
+        let exec = &mut self.exec;
+        let _ = with_backend(&self.ctx, |be| {
+            exec.halt(be);
+            Ok(())
+        });
+    }
+
+    /// The memory after a failure of this action: a grasp point where the gripper missed the
+    /// rope is invalidated.
+    pub fn memory_after_failure(&mut self, e: &PullingError) -> Option<LiftMemory> {
+        let mut mem = self.inputs.memory.clone()?;
+        if matches!(e, PullingError::MissedRope { .. } | PullingError::LostRope { .. }) {
+            mem.invalidate(
+                self.arm,
+                self.inputs.pairs.init.center(),
+                self.inputs.pairs.tilt_deg,
+            );
+        }
+        Some(mem)
+    }
+
+    /// Back-end clock now (s).
+    pub fn now_s(&self) -> f64 {
+        self.ctx
+            .backend
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .now_s()
+    }
+}
+
+/// Write `memory` back when the node has the port connected.
+pub fn write_memory(t: &mut TickCtx<'_>, memory: Option<LiftMemory>) -> Result<(), NodeError> {
+    if let Some(m) = memory
+        && t.port_entry("memory").is_some()
+    {
+        t.set_output("memory", m)?;
+    }
+    Ok(())
+}
