@@ -11,9 +11,18 @@ use crate::regrip::Regrip;
 use crate::score_goals::ScoreGoals;
 use crate::switch_arm::SwitchArm;
 
-/// Register every crane skill.
+/// How a skill group registers its node types.
+type RegisterSkills = fn(&mut Registry) -> Result<(), DuplicateNode>;
+
+/// Every skill group, in registration order. Adding a group is one line here.
+const SKILLS: &[RegisterSkills] = &[crate::basic::register, register_pulling];
+
+/// Register every skill of this crate.
 pub fn register(registry: &mut Registry) -> Result<(), DuplicateNode> {
-    register_pulling(registry)
+    for group in SKILLS {
+        group(registry)?;
+    }
+    Ok(())
 }
 
 /// The lifting phase's skills (paper §IV): DetectRope, DetectPlate, ScoreGoals, PredictAngle,

@@ -23,7 +23,8 @@
 //!    an edge face). If a reference disagrees with that reading by more than its window (the
 //!    hint, 45°; without a hint, the long axis of a side face, the faces perpendicular to the
 //!    pivot axis, 20°), the best-scoring face that agrees read as a large face, or else read as
-//!    an edge face (its angle ± 90°), is taken.
+//!    an edge face (its angle ± 90°; only a face less than half as wide across the pivot as
+//!    along it), is taken.
 //! 4. Tilt: the angle from world +z to the face normal, both projected on the plane
 //!    perpendicular to the pivot axis, right-handed about the axis.
 //! 5. With a [`PlateModel`] (the plate's size and pivot edge), the tilt that best fits the box,
@@ -51,7 +52,8 @@
 //! as the large face, 90° off), and the 40 mm acrylic board may show no face of 30 points at
 //! all. The box model brings every tilt from 0° to 125° under 0.5° in the tests, with or
 //! without a hint. A planar face of clutter inside `region` larger than the plate's visible
-//! one (a box obstacle) wins; curved links do not.
+//! one (a box obstacle) wins; curved links do not. Without a region, a room's walls win: give
+//! one ([`Region::plate_sweep`]) wherever more than the table, the plate and the robot is seen.
 
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use rand::RngExt;
