@@ -41,18 +41,24 @@ pub struct PlateKnowledge {
 }
 
 /// Records the skills append during a run; the run assembly turns them into the report's
-/// `pulls` and `tumble` sections (SPEC §7).
+/// `pulls`, `tumble` and `plate` sections (SPEC §7). [`PullRecord`] is the report's `pulls`
+/// entry as it is (the report re-exports it); the tumble's record is the tumbling skill's JSON.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct SkillLog {
     /// One record per pulling action (Pull or Regrip), in order.
     pub pulls: Vec<PullRecord>,
     pub tumble: Option<serde_json::Value>,
+    /// Every tilt DetectPlate measured (deg), in order: on the real robot the report's `plate`
+    /// section comes from these.
+    pub plate_tilts: Vec<f64>,
 }
 
 impl SkillLog {
-    /// The measured tilt after the last action that has none yet (DetectPlate calls this after
-    /// each action: the paper's re-recognition).
+    /// A tilt DetectPlate measured: kept in `plate_tilts`, and the tilt after the last action
+    /// that has none yet (the paper's re-recognition after each action).
     pub fn complete_last(&mut self, tilt_deg: f64) {
+        self.plate_tilts.push(tilt_deg);
         if let Some(r) = self.pulls.last_mut()
             && r.tilt_after_deg.is_none()
         {
@@ -101,4 +107,25 @@ pub struct PullRecord {
     pub end_s: f64,
     /// The other arm was moved away from the lifted plate first (the paper's "Yes²").
     pub moved_other_arm: bool,
+}
+
+impl PullRecord {
+    /// A record of `kind` by `arm` with nothing measured yet (zeros, no tilts, no qualities).
+    pub fn new(arm: ArmId, kind: PullKind) -> PullRecord {
+        PullRecord {
+            arm,
+            kind,
+            distance_mm: 0.0,
+            force_n: 0.0,
+            tilt_before_deg: 0.0,
+            tilt_after_deg: None,
+            predicted_tilt_deg: None,
+            goal_mm: [0.0; 3],
+            q: None,
+            planning_s: PlanningTimes::default(),
+            start_s: 0.0,
+            end_s: 0.0,
+            moved_other_arm: false,
+        }
+    }
 }

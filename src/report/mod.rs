@@ -15,6 +15,6 @@ pub mod table;
 pub use document::{FailureReport, PlateReport, Report, RunInfo, Status};
 pub use from_log::{LogRecords, read_log};
 pub use records::{
-    PlanningTimes, PullKind, PullRecord, QScores, TumblePoint, TumbleRecord, Vector,
+    PlanningTimes, PullKind, PullRecord, Quality, TumblePoint, TumbleRecord, Vector,
 };
 pub use summary::{PerArm, Summary};

@@ -1,66 +1,15 @@
-//! Typed records of what the crane skills did: one per pulling action (`pulls`) and one for
-//! the tumbling push (`tumble`), as SPEC §7 spells them. Every field is optional on input, so a
-//! skill that does not know a value leaves it out; fields beyond these are kept as they are.
+//! Typed records of what the crane skills did, as SPEC §7 spells them.
+//!
+//! The pulling actions (`pulls`) are the skills' own typed records, re-exported here:
+//! [`hoist_skills::context::PullRecord`] is the one schema, written by Pull and Regrip and read
+//! by the report as it is. The tumbling push (`tumble`) is stored by its skill as JSON; its
+//! record is read here leniently: every field is optional, so a skill that does not know a
+//! value leaves it out; fields beyond these are kept as they are.
 
-use hoist_robot::ArmId;
+pub use hoist_skills::context::{PullKind, PullRecord};
+pub use hoist_skills::pulling::{PlanningTimes, Quality};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
-
-/// Pulling the rope, or re-grasping it without a pull.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum PullKind {
-    #[default]
-    Pull,
-    Regrip,
-}
-
-/// The quality terms of the chosen init-goal pair (paper eq. J): Q = ωᵀ[f_length, f_load,
-/// f_grasps].
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct QScores {
-    pub length: Option<f64>,
-    pub load: Option<f64>,
-    pub grasps: Option<f64>,
-    pub total: Option<f64>,
-}
-
-/// Wall-clock seconds of planning only, by part (the paper's Table IV rows).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct PlanningTimes {
-    pub initial_grasps: f64,
-    pub init_goal: f64,
-    pub motion: f64,
-}
-
-impl PlanningTimes {
-    pub fn total(&self) -> f64 {
-        self.initial_grasps + self.init_goal + self.motion
-    }
-}
-
-/// One pulling action.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct PullRecord {
-    pub arm: Option<ArmId>,
-    pub kind: PullKind,
-    /// Rope pulled in this action (mm).
-    pub distance_mm: f64,
-    /// Largest hand force during it (N).
-    pub force_n: f64,
-    pub tilt_before_deg: Option<f64>,
-    pub tilt_after_deg: Option<f64>,
-    pub predicted_tilt_deg: Option<f64>,
-    pub goal_mm: Option<[f64; 3]>,
-    pub q: Option<QScores>,
-    pub planning_s: PlanningTimes,
-    /// Anything else the skill recorded.
-    #[serde(flatten)]
-    pub extra: Map<String, Value>,
-}
 
 /// A number or a vector (the contact point may be given as a position along the pushing face
 /// or as a point in the vertical plane).

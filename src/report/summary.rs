@@ -52,7 +52,7 @@ impl Summary {
         let stats = |arm: ArmId| {
             let mine: Vec<&PullRecord> = pulls
                 .iter()
-                .filter(|p| p.arm == Some(arm) && p.kind == PullKind::Pull)
+                .filter(|p| p.arm == arm && p.kind == PullKind::Pull)
                 .collect();
             let n = mine.len();
             let mean = |f: &dyn Fn(&PullRecord) -> f64| {
@@ -87,11 +87,11 @@ mod tests {
 
     fn pull(arm: ArmId, kind: PullKind, d: f64, f: f64) -> PullRecord {
         PullRecord {
-            arm: Some(arm),
+            arm,
             kind,
             distance_mm: d,
             force_n: f,
-            ..PullRecord::default()
+            ..PullRecord::new(arm, kind)
         }
     }
 

@@ -32,9 +32,8 @@ pub fn render(report: &Report) -> String {
         };
         t.add_row(row("Actn. Arm", &|p| {
             let arm = match p.arm {
-                Some(ArmId::Left) => "Lft",
-                Some(ArmId::Right) => "Rgt",
-                None => "?",
+                ArmId::Left => "Lft",
+                ArmId::Right => "Rgt",
             };
             match p.kind {
                 PullKind::Pull => arm.to_owned(),
@@ -94,22 +93,24 @@ pub fn render(report: &Report) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::report::{PullRecord, Status};
+    use crate::report::{PullKind, PullRecord, Status};
 
     #[test]
     fn one_column_per_action() {
         let mut r = Report::failed_before_start("t.xml", "x");
         r.status = Status::Success;
         r.pulls = (0..12)
-            .map(|i| PullRecord {
-                arm: Some(if i % 2 == 0 {
+            .map(|i| {
+                let arm = if i % 2 == 0 {
                     ArmId::Right
                 } else {
                     ArmId::Left
-                }),
-                distance_mm: 400.0 + i as f64,
-                force_n: 8.25,
-                ..PullRecord::default()
+                };
+                PullRecord {
+                    distance_mm: 400.0 + i as f64,
+                    force_n: 8.25,
+                    ..PullRecord::new(arm, PullKind::Pull)
+                }
             })
             .collect();
         let text = render(&r);

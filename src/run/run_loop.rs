@@ -158,15 +158,7 @@ pub fn run(
                 })
         })
     });
-    let log = {
-        let log = session
-            .context
-            .log
-            .lock()
-            .unwrap_or_else(|e| e.into_inner());
-        serde_json::to_value(&*log).unwrap_or_default()
-    };
-    let records = read_log(&log);
+    let records = read_log(&lock(&session.context.log));
     let mut summary = Summary::from_records(&records.pulls, records.tumble.as_ref());
     summary.sim_time_s = clock.now_s() - start_s;
     summary.wall_time_s = wall.elapsed().as_secs_f64();
@@ -275,7 +267,7 @@ impl Meter {
                 let initial = detected
                     .first()
                     .copied()
-                    .or_else(|| pulls.first().and_then(|p| p.tilt_before_deg));
+                    .or_else(|| pulls.first().map(|p| p.tilt_before_deg));
                 let last = detected
                     .last()
                     .copied()
