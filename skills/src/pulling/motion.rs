@@ -39,6 +39,11 @@ impl Default for MotionSettings {
     }
 }
 
+/// Clearance a pull must leave around the arm at its end (m): more than half RRT-Connect's edge
+/// resolution, so the next transfer or retreat can start from there (an RRT edge needs that
+/// much clearance at every check; a pull ending 4 mm above the table is a dead end).
+pub const PULL_END_CLEARANCE_M: f64 = 0.015;
+
 /// Why one candidate motion failed, by kind (for the "tried N pairs" summary).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum MotionFailure {
@@ -143,7 +148,9 @@ pub fn plan_approach(
         ..s.rrt.clone()
     };
     let transfer = rrt_connect(scene, arm, q_now, &q_pre, &rrt).map_err(|e| {
-        tracing::debug!(%arm, error = %e, "no transfer path");
+        let c0 = scene.clearance(arm, q_now);
+        let c1 = scene.clearance(arm, &q_pre);
+        tracing::debug!(%arm, error = %e, start_clearance = c0.distance, start_near = ?(c0.link, c0.other), goal_clearance = c1.distance, goal_near = ?(c1.link, c1.other), "no transfer path");
         MotionFailure::Transfer
     })?;
     let straight = straight_line(scene, arm, &q_pre, tcp, &s.line)
@@ -164,6 +171,17 @@ pub fn plan_pull(
 ) -> Result<Vec<Joints>, MotionFailure> {
     let plan = straight_line(scene, arm, q_start, tcp, &s.line)
         .map_err(|e| MotionFailure::of_pull(&e))?;
+    let q_end = plan.path.last().ok_or(MotionFailure::PullWorkspace)?;
+    for sc in std::iter::once(scene).chain(later) {
+        let c = sc.clearance(arm, q_end);
+        if c.distance < sc.margin() + PULL_END_CLEARANCE_M {
+            return Err(match c.other.kind() {
+                BodyKind::Plate => MotionFailure::PullHitsPlate,
+                BodyKind::OtherArm => MotionFailure::PullHitsOtherArm,
+                _ => MotionFailure::PullCollision,
+            });
+        }
+    }
     for sc in later {
         for q in &plan.path {
             if let Err(c) = sc.check(arm, q) {
@@ -200,7 +218,11 @@ pub fn plan_retreat(
         }
         match rrt_connect(&scenes[0], arm, q_now, t, &rrt) {
             Ok(path) => return Ok(path),
-            Err(e) => tracing::debug!(%arm, error = %e, q_now = ?q_now, target = ?t, other = ?scenes[0].joints(arm.other()), "no retreat path"),
+            Err(e) => {
+                let c0 = scenes[0].clearance(arm, q_now);
+                let c1 = scenes[0].clearance(arm, t);
+                tracing::debug!(%arm, error = %e, margin = scenes[0].margin(), start_clearance = c0.distance, start_near = ?(c0.link, c0.other), goal_clearance = c1.distance, goal_near = ?(c1.link, c1.other), "no retreat path");
+            }
         }
     }
     Err(MotionFailure::Retreat)

@@ -270,6 +270,11 @@ pub fn score_goals(
     settings: &ScoreSettings,
 ) -> (Vec<InitGoalPair>, ScoringStats) {
     let w = &settings.weights;
+    // A pull must end with room to leave: RRT-Connect cannot start from a pose closer to an
+    // obstacle than half its edge resolution (it checks each step with that much clearance).
+    let mut goal_scene = scene.clone();
+    goal_scene.set_margin(scene.margin() + super::motion::PULL_END_CLEARANCE_M);
+    let scene = &goal_scene;
     let goals = settings.region.sample(settings.samples, settings.seed);
     let mut stats = ScoringStats {
         sampled: goals.len(),
