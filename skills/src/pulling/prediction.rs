@@ -28,6 +28,13 @@ pub enum TiltModel {
 }
 
 /// What PredictAngle found: the model, the current tilt and the threshold.
+///
+/// With a previous pull the paper's proportional rule is the model and the rigid geometry is
+/// kept as a `bound`: the prediction is the larger of the two tilts and d̂ the shorter of the
+/// two pulls. The paper calls its rule an upper bound, but for a hook rising about a pivot edge
+/// the tilt grows faster the higher the plate is (sin α grows with the hook's rise, dα/dd ∝
+/// 1/cos α), so extrapolating the previous pull's mean rate under-predicts: in the simulator the
+/// acrylic board's second pull, shortened to reach 50°, ended at 55.7° by the rule alone.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TiltPrediction {
     /// α_i, the tilt now (deg).
@@ -35,6 +42,9 @@ pub struct TiltPrediction {
     /// α_thld (deg).
     pub threshold_deg: f64,
     pub model: TiltModel,
+    /// The rigid geometric model next to the paper's rule (none when it is the model).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound: Option<TiltModel>,
     /// d̂: the longest pull that stays at or below the threshold (m).
     pub max_pull_m: f64,
 }
@@ -55,26 +65,42 @@ impl TiltPrediction {
         previous: Option<(f64, f64)>,
         geometry: TiltModel,
     ) -> TiltPrediction {
-        let model = match previous {
-            Some((a, d)) if tilt_deg - a >= MIN_LIFT_DEG && d > 1e-3 => TiltModel::Previous {
-                prev_tilt_deg: a,
-                prev_distance_m: d,
-            },
-            _ => geometry,
+        let (model, bound) = match previous {
+            Some((a, d)) if tilt_deg - a >= MIN_LIFT_DEG && d > 1e-3 => (
+                TiltModel::Previous {
+                    prev_tilt_deg: a,
+                    prev_distance_m: d,
+                },
+                Some(geometry),
+            ),
+            _ => (geometry, None),
         };
         let mut p = TiltPrediction {
             tilt_deg,
             threshold_deg,
             model,
+            bound,
             max_pull_m: 0.0,
         };
         p.max_pull_m = p.pull_to(threshold_deg);
         p
     }
 
-    /// α̃_{i+1}: the tilt after pulling `d` m (deg).
+    /// α̃_{i+1}: the tilt after pulling `d` m (deg): the model's, or the bound's if larger.
     pub fn predict_deg(&self, d: f64) -> f64 {
-        match &self.model {
+        let by_model = self.predict_by(&self.model, d);
+        self.bound
+            .as_ref()
+            .map_or(by_model, |b| by_model.max(self.predict_by(b, d)))
+    }
+
+    /// The paper's rule alone (the model's prediction, without the bound) (deg).
+    pub fn predict_by_model_deg(&self, d: f64) -> f64 {
+        self.predict_by(&self.model, d)
+    }
+
+    fn predict_by(&self, model: &TiltModel, d: f64) -> f64 {
+        match model {
             TiltModel::Previous {
                 prev_tilt_deg,
                 prev_distance_m,
@@ -88,12 +114,20 @@ impl TiltPrediction {
         }
     }
 
-    /// The pull (m) that brings the plate to `target_deg` (0 when it is there already).
+    /// The pull (m) that brings the plate to `target_deg` (0 when it is there already): the
+    /// model's, or the bound's if shorter.
     pub fn pull_to(&self, target_deg: f64) -> f64 {
         if target_deg <= self.tilt_deg {
             return 0.0;
         }
-        match &self.model {
+        let by_model = self.pull_by(&self.model, target_deg);
+        self.bound
+            .as_ref()
+            .map_or(by_model, |b| by_model.min(self.pull_by(b, target_deg)))
+    }
+
+    fn pull_by(&self, model: &TiltModel, target_deg: f64) -> f64 {
+        match model {
             TiltModel::Previous {
                 prev_tilt_deg,
                 prev_distance_m,
@@ -160,12 +194,24 @@ mod tests {
         // α_{i−1} = 10°, α_i = 30° after d_{i−1} = 0.4 m: 50°/m.
         let p = TiltPrediction::new(30.0, 50.0, Some((10.0, 0.4)), geometry());
         assert!(matches!(p.model, TiltModel::Previous { .. }));
-        assert!((p.predict_deg(0.2) - 40.0).abs() < 1e-12);
-        // d̂ = 0.4 · (50 − 30) / (30 − 10) = 0.4 m.
-        assert!((p.max_pull_m - 0.4).abs() < 1e-12);
+        assert!((p.predict_by_model_deg(0.2) - 40.0).abs() < 1e-12);
+        // d̂ = 0.4 · (50 − 30) / (30 − 10) = 0.4 m, unless the geometry says less.
+        let geo = TiltPrediction::new(30.0, 50.0, None, geometry());
+        assert!((p.max_pull_m - geo.max_pull_m.min(0.4)).abs() < 1e-12);
+        assert!(p.predict_deg(0.2) >= 40.0 && p.predict_deg(0.2) >= geo.predict_deg(0.2) - 1e-12);
         assert_eq!(p.limit(0.6), p.max_pull_m);
-        assert_eq!(p.limit(0.1), 0.1);
+        assert_eq!(p.limit(0.01), 0.01);
         assert_eq!(p.pull_to(20.0), 0.0);
+    }
+
+    #[test]
+    fn a_slow_previous_pull_is_bounded_by_the_geometry() {
+        // The previous pull lifted 30° over 2 m (a slack rope): the rule alone would allow
+        // 1.33 m more; the rigid plate reaches 50° far sooner.
+        let p = TiltPrediction::new(30.0, 50.0, Some((0.0, 2.0)), geometry());
+        let rule = 2.0 * (50.0 - 30.0) / 30.0;
+        assert!(p.max_pull_m < rule - 0.5, "{} vs {rule}", p.max_pull_m);
+        assert!((p.predict_deg(p.max_pull_m) - 50.0).abs() < 0.05);
     }
 
     #[test]
