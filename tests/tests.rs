@@ -9,4 +9,4 @@ mod scenario_runner;
 mod support;
 mod tree_files;
 mod validation;
-mod lift_support;
+mod lift;

@@ -4,11 +4,14 @@
 use hoist_engine::{NodeStatus, PortDef, PortError, SyncAction, TickCtx, TickResult};
 use hoist_robot::ArmId;
 
+use hoist_robot::RopeModel;
+
+use crate::context::SkillContext;
 use crate::perception::DetectedRope;
 use crate::pulling::node_support::{Seeds, arm_input, skill_context};
 use crate::pulling::{
-    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, PlanningTimes, PullingError,
-    ScoreSettings, Weights, initial_grasp, measure, scene, score_goals,
+    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, Measured, PlanningTimes,
+    PullingError, ScoreSettings, Weights, initial_grasp, measure, scene, score_goals,
 };
 
 /// How close to an invalidated grasp point an element counts as invalidated (m).
@@ -89,78 +92,109 @@ impl SyncAction for ScoreGoals {
             Err(e) => return Err(e.into()),
         };
         let m = measure(&ctx.backend).map_err(|e| hoist_engine::NodeError::new(e.to_string()))?;
-        let i = arm.index();
-        let held = m.holds_alone(arm).then_some(Held { q: m.q[i] });
-        let mut sc = scene(&ctx, &m, tilt_deg.to_radians());
-        if held.is_none() {
-            // The arm will approach with the gripper open.
-            sc.set_gripper_width(arm, ctx.robot.arm(arm).gripper().max_width());
-        }
-        let other = arm.other();
-        let exclude = Exclusions {
-            invalid: memory.invalid_for(arm, tilt_deg),
-            radius_m: INVALID_RADIUS_M,
-            approach_m: crate::pulling::MotionSettings::default().approach_m,
-            other_grip: m.holds[other.index()].then(|| {
-                nalgebra::Point3::from(ctx.robot.tcp_pose(other, &m.q[other.index()]).translation.vector)
-            }),
-        };
-        let guide = ctx.robot.layout().guide_sheave;
-        let t0 = std::time::Instant::now();
-        let found = initial_grasp(
-            &sc,
+        let request = ScoreRequest {
             arm,
-            &ctx.grasps,
-            &rope.rope,
-            &guide,
-            &m.q[i],
-            held,
-            &exclude,
-        );
-        let t_init = t0.elapsed().as_secs_f64();
-        let (initial, init) = match found {
-            Ok(x) => x,
+            tilt_deg,
+            weights,
+            samples,
+            min_pull_m: min_pull,
+            max_pairs,
+            seed,
+        };
+        let out = match score_pairs(&ctx, &m, &rope.rope, &memory, &request) {
+            Ok(out) => out,
             Err(e @ (PullingError::RopeExhausted { .. } | PullingError::NotInHand { .. })) => {
                 return t.fail_with(e.to_string());
             }
             Err(e) => return Err(hoist_engine::NodeError::new(e.to_string())),
         };
-        let settings = ScoreSettings {
-            weights,
-            samples,
-            seed,
-            min_pull_m: min_pull,
-            max_pairs,
-            region: GoalRegion::for_arm(ctx.robot.layout(), arm),
-        };
-        let t1 = std::time::Instant::now();
-        let (pairs, stats) = score_goals(&sc, arm, &ctx.grasps, &guide, &initial, &init, &settings);
-        let t_goals = t1.elapsed().as_secs_f64();
-        tracing::info!(
-            %arm,
-            element = initial.element,
-            held = initial.held,
-            n_init = initial.n_init,
-            pairs = pairs.len(),
-            feasible = stats.feasible,
-            evaluated = stats.evaluated,
-            "init-goal pairs scored in {:.1} ms",
-            (t_init + t_goals) * 1e3
-        );
-        let out = InitGoalPairs {
-            arm,
-            tilt_deg,
-            guide,
-            init: initial,
-            pairs,
-            stats,
-            planning_s: PlanningTimes {
-                initial_grasps: t_init,
-                init_goal: t_goals,
-                motion: 0.0,
-            },
-        };
         t.set_output("pairs", out)?;
         Ok(NodeStatus::Success)
     }
+}
+
+/// What ScoreGoals is asked for (its ports, SI units).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScoreRequest {
+    pub arm: ArmId,
+    /// The plate's measured tilt (deg).
+    pub tilt_deg: f64,
+    pub weights: Weights,
+    /// Goal samples in the arm's region.
+    pub samples: usize,
+    /// Goals that pull less than this are not pulls (m).
+    pub min_pull_m: f64,
+    /// Ranked pairs kept.
+    pub max_pairs: usize,
+    /// Seed of the goal sampling.
+    pub seed: u64,
+}
+
+/// ScoreGoals' planning on the measured world `m`: the initial grasp point on `rope` and the
+/// ranked init-goal pairs, with their planning times (the node's work without the ports; the
+/// benchmark and the tests call it directly).
+pub fn score_pairs(
+    ctx: &SkillContext,
+    m: &Measured,
+    rope: &RopeModel,
+    memory: &LiftMemory,
+    req: &ScoreRequest,
+) -> Result<InitGoalPairs, PullingError> {
+    let arm = req.arm;
+    let tilt_deg = req.tilt_deg;
+    let i = arm.index();
+    let held = m.holds_alone(arm).then_some(Held { q: m.q[i] });
+    let mut sc = scene(ctx, m, tilt_deg.to_radians());
+    if held.is_none() {
+        // The arm will approach with the gripper open.
+        sc.set_gripper_width(arm, ctx.robot.arm(arm).gripper().max_width());
+    }
+    let other = arm.other();
+    let exclude = Exclusions {
+        invalid: memory.invalid_for(arm, tilt_deg),
+        radius_m: INVALID_RADIUS_M,
+        approach_m: crate::pulling::MotionSettings::default().approach_m,
+        other_grip: m.holds[other.index()].then(|| {
+            nalgebra::Point3::from(ctx.robot.tcp_pose(other, &m.q[other.index()]).translation.vector)
+        }),
+    };
+    let guide = ctx.robot.layout().guide_sheave;
+    let t0 = std::time::Instant::now();
+    let (initial, init) = initial_grasp(&sc, arm, &ctx.grasps, rope, &guide, &m.q[i], held, &exclude)?;
+    let t_init = t0.elapsed().as_secs_f64();
+    let settings = ScoreSettings {
+        weights: req.weights,
+        samples: req.samples,
+        seed: req.seed,
+        min_pull_m: req.min_pull_m,
+        max_pairs: req.max_pairs,
+        region: GoalRegion::for_arm(ctx.robot.layout(), arm),
+    };
+    let t1 = std::time::Instant::now();
+    let (pairs, stats) = score_goals(&sc, arm, &ctx.grasps, &guide, &initial, &init, &settings);
+    let t_goals = t1.elapsed().as_secs_f64();
+    tracing::info!(
+        %arm,
+        element = initial.element,
+        held = initial.held,
+        n_init = initial.n_init,
+        pairs = pairs.len(),
+        feasible = stats.feasible,
+        evaluated = stats.evaluated,
+        "init-goal pairs scored in {:.1} ms",
+        (t_init + t_goals) * 1e3
+    );
+    Ok(InitGoalPairs {
+        arm,
+        tilt_deg,
+        guide,
+        init: initial,
+        pairs,
+        stats,
+        planning_s: PlanningTimes {
+            initial_grasps: t_init,
+            init_goal: t_goals,
+            motion: 0.0,
+        },
+    })
 }
