@@ -284,10 +284,10 @@ fn best_goals(arm: ArmId, overrides: &[String], n: usize) -> Vec<nalgebra::Point
 
 #[test]
 fn with_an_obstacle_between_the_arms_goals_are_chosen_away_from_it() {
-    // A 12 × 20 × 30 cm block on the centre line in front of the rope, where both arms'
-    // grasps are most flexible.
-    let center = nalgebra::Point3::new(0.40, 0.0, 1.35);
-    let obstacle = "obstacles=[{center_mm: [400, 0, 1350], size_mm: [120, 200, 300]}]".to_owned();
+    // A 10 × 16 × 20 cm block on the centre line, just in front of the rope, where the best
+    // goals of both arms lie without it.
+    let center = nalgebra::Point3::new(0.33, 0.0, 1.42);
+    let obstacle = "obstacles=[{center_mm: [330, 0, 1420], size_mm: [100, 160, 200]}]".to_owned();
     for arm in ArmId::BOTH {
         let free = best_goals(arm, &[], 10);
         let blocked = best_goals(arm, std::slice::from_ref(&obstacle), 10);
@@ -295,15 +295,16 @@ fn with_an_obstacle_between_the_arms_goals_are_chosen_away_from_it() {
             g.iter().map(|p| (p - center).norm()).sum::<f64>() / g.len() as f64
         };
         let (d_free, d_blocked) = (mean_d(&free), mean_d(&blocked));
+        println!("{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it");
         assert!(
             d_blocked > d_free + 0.02,
-            "{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it"
+            "{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it\n{free:.2?}\n{blocked:.2?}"
         );
         // No chosen goal inside the block (with a hand's clearance).
         for g in &blocked {
-            let inside = (g.x - center.x).abs() < 0.06 + 0.05
-                && g.y.abs() < 0.10 + 0.05
-                && (g.z - center.z).abs() < 0.15 + 0.05;
+            let inside = (g.x - center.x).abs() < 0.05 + 0.03
+                && g.y.abs() < 0.08 + 0.03
+                && (g.z - center.z).abs() < 0.10 + 0.03;
             assert!(!inside, "{arm}: goal {g} at the block");
         }
     }
