@@ -12,7 +12,10 @@ use crate::pulling::{InitGoalPairs, LiftMemory, TiltModel, TiltPrediction};
 /// d̂_i = d_{i−1}(α_thld − α_i)/(α_i − α_{i−1}). Before the first pull (or after one that did not
 /// lift the plate) the prediction is geometric: the rope taut over the falls to the plate turning
 /// about its pivot edge, the hooked edge coming d/falls nearer the upper pin — an upper bound,
-/// since stretch and slack only lower the real tilt.
+/// since stretch and slack only lower the real tilt. After a pull the geometry still bounds the
+/// paper's rule (the larger tilt, the shorter d̂): the rule extrapolates the previous pull's
+/// mean rate, but the tilt grows faster the higher the plate stands, so alone it over-lifts
+/// ([`crate::pulling::TiltPrediction`]).
 ///
 /// - SUCCESS: `prediction` (used by SwitchArm and Pull to shorten any pair), `max_pull_mm` (d̂)
 ///   and `predicted_tilt_deg` (for the best pair after shortening) are written.
