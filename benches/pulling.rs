@@ -10,7 +10,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use hoist::run::Session;
 use hoist_robot::ArmId;
 use hoist_skills::perception::{RopeFitParams, fit_rope};
-use hoist_skills::pulling::{ActionInput, ActionSettings, LiftMemory, Mode, Weights, measure, plan_action};
+use hoist_skills::pulling::{
+    ActionInput, ActionSettings, LiftMemory, Mode, Weights, measure, plan_action,
+};
 use hoist_skills::score_goals::{ScoreRequest, score_pairs};
 
 fn pulling_action(c: &mut Criterion) {
@@ -25,9 +27,13 @@ fn pulling_action(c: &mut Criterion) {
         .unwrap()
         .point_cloud()
         .expect("a camera frame");
-    let rope = fit_rope(&cloud.points, &RopeFitParams::for_layout(ctx.robot.layout()), 1)
-        .expect("the rope is seen")
-        .rope;
+    let rope = fit_rope(
+        &cloud.points,
+        &RopeFitParams::for_layout(ctx.robot.layout()),
+        1,
+    )
+    .expect("the rope is seen")
+    .rope;
     let m = measure(&ctx.backend).expect("joints");
     let memory = LiftMemory::default();
     let settings = ActionSettings::new(&ctx);

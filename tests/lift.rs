@@ -82,7 +82,10 @@ fn pulls_by(r: &Report, arm: ArmId) -> usize {
 fn assert_lifted(r: &Report, threshold: f64, limit_n: f64) {
     let why = describe(r);
     assert!(r.succeeded(), "{why}");
-    let tilt = r.plate.final_tilt_deg.expect("the simulator measures the tilt");
+    let tilt = r
+        .plate
+        .final_tilt_deg
+        .expect("the simulator measures the tilt");
     assert!(
         tilt >= threshold - BELOW_DEG && tilt <= threshold + ABOVE_DEG,
         "tilt {tilt:.1}° not within −{BELOW_DEG}/+{ABOVE_DEG}° of {threshold}°\n{why}"
@@ -116,14 +119,22 @@ fn default_lift(plate: &str) -> &'static Report {
 fn acrylic_board_is_lifted_to_the_threshold_with_both_arms() {
     let r = default_lift("acrylic");
     assert_lifted(r, threshold_deg(&shipped("acrylic")), 30.0);
-    assert!(pulls_by(r, ArmId::Left) >= 1 && pulls_by(r, ArmId::Right) >= 1, "{}", describe(r));
+    assert!(
+        pulls_by(r, ArmId::Left) >= 1 && pulls_by(r, ArmId::Right) >= 1,
+        "{}",
+        describe(r)
+    );
 }
 
 #[test]
 fn stainless_box_is_lifted_to_the_threshold_with_both_arms() {
     let r = default_lift("stainless");
     assert_lifted(r, threshold_deg(&shipped("stainless")), 30.0);
-    assert!(pulls_by(r, ArmId::Left) >= 1 && pulls_by(r, ArmId::Right) >= 1, "{}", describe(r));
+    assert!(
+        pulls_by(r, ArmId::Left) >= 1 && pulls_by(r, ArmId::Right) >= 1,
+        "{}",
+        describe(r)
+    );
 }
 
 #[test]
@@ -132,10 +143,18 @@ fn plywood_board_is_lifted_to_the_threshold() {
     assert_lifted(r, threshold_deg(&shipped("plywood")), 30.0);
     // Each pull is recorded as SPEC §7 says: a positive distance, the qualities, the tilt
     // rising from one action to the next, the planning time split into its three parts.
-    let pulls: Vec<_> = r.pulls.iter().filter(|p| p.kind == PullKind::Pull).collect();
+    let pulls: Vec<_> = r
+        .pulls
+        .iter()
+        .filter(|p| p.kind == PullKind::Pull)
+        .collect();
     assert!(pulls.len() >= 2, "{}", describe(r));
     for w in pulls.windows(2) {
-        assert!(w[1].tilt_before_deg > w[0].tilt_before_deg, "{}", describe(r));
+        assert!(
+            w[1].tilt_before_deg > w[0].tilt_before_deg,
+            "{}",
+            describe(r)
+        );
     }
     for p in &pulls {
         assert!(p.distance_mm > 5.0, "{}", describe(r));
@@ -160,7 +179,13 @@ fn the_yaml_twin_lifts_as_the_xml_tree_does() {
             .map(|p| (p.arm, p.kind, p.distance_mm.round() as i64))
             .collect()
     };
-    assert_eq!(actions(xml), actions(&yaml), "{}\n{}", describe(xml), describe(&yaml));
+    assert_eq!(
+        actions(xml),
+        actions(&yaml),
+        "{}\n{}",
+        describe(xml),
+        describe(&yaml)
+    );
 }
 
 #[test]
@@ -194,7 +219,11 @@ struct Row {
 }
 
 fn row(r: &Report) -> Row {
-    let pulls: Vec<_> = r.pulls.iter().filter(|p| p.kind == PullKind::Pull).collect();
+    let pulls: Vec<_> = r
+        .pulls
+        .iter()
+        .filter(|p| p.kind == PullKind::Pull)
+        .collect();
     let n = pulls.len().max(1) as f64;
     Row {
         actions: pulls.len() as u32,
@@ -235,7 +264,10 @@ fn table_ii_trends_hold_over_the_three_plates() {
     println!("{text}");
     // ω = [1,0,0] gives the longest average pulls.
     for k in [0, 2, 3] {
-        assert!(dist(1) >= dist(k), "ω=[1,0,0] pulls shorter than setting {k}\n{text}");
+        assert!(
+            dist(1) >= dist(k),
+            "ω=[1,0,0] pulls shorter than setting {k}\n{text}"
+        );
     }
     // ω = [0,0,1] needs at least as many actions as ω = [1,1,1].
     assert!(actions(3) >= actions(0), "{text}");
@@ -264,9 +296,13 @@ fn best_goals(arm: ArmId, overrides: &[String], n: usize) -> Vec<nalgebra::Point
     let session = hoist::run::Session::sim(&scenario).expect("simulator");
     let ctx = &session.context;
     let cloud = ctx.backend.lock().unwrap().point_cloud().expect("a frame");
-    let rope = fit_rope(&cloud.points, &RopeFitParams::for_layout(ctx.robot.layout()), 1)
-        .expect("rope")
-        .rope;
+    let rope = fit_rope(
+        &cloud.points,
+        &RopeFitParams::for_layout(ctx.robot.layout()),
+        1,
+    )
+    .expect("rope")
+    .rope;
     let m = measure(&ctx.backend).expect("joints");
     let req = ScoreRequest {
         arm,
@@ -295,7 +331,9 @@ fn with_an_obstacle_between_the_arms_goals_are_chosen_away_from_it() {
             g.iter().map(|p| (p - center).norm()).sum::<f64>() / g.len() as f64
         };
         let (d_free, d_blocked) = (mean_d(&free), mean_d(&blocked));
-        println!("{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it");
+        println!(
+            "{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it"
+        );
         assert!(
             d_blocked > d_free + 0.02,
             "{arm}: best goals {d_free:.3} m from the block without it, {d_blocked:.3} m with it\n{free:.2?}\n{blocked:.2?}"
@@ -313,7 +351,11 @@ fn with_an_obstacle_between_the_arms_goals_are_chosen_away_from_it() {
 // Injected faults: recovered from, or a clean failure with the rope held.
 
 fn fault_run(name: &str) -> Report {
-    lift_with("lift_plate.xml", &fixture(&format!("lift/{name}.yaml")), &[])
+    lift_with(
+        "lift_plate.xml",
+        &fixture(&format!("lift/{name}.yaml")),
+        &[],
+    )
 }
 
 fn fired(r: &Report, kind: &str) -> bool {
@@ -348,7 +390,11 @@ fn camera_outliers_do_not_mislead_the_lift() {
     let r = fault_run("camera_outliers");
     assert_lifted(&r, 50.0, 30.0);
     // DetectPlate's readings stay close to the simulator's tilt.
-    let last = r.pulls.last().and_then(|p| p.tilt_after_deg).expect("measured");
+    let last = r
+        .pulls
+        .last()
+        .and_then(|p| p.tilt_after_deg)
+        .expect("measured");
     let truth = r.plate.final_tilt_deg.expect("measured");
     assert!((last - truth).abs() < 2.0, "read {last}°, true {truth}°");
 }

@@ -2,6 +2,7 @@
 
 mod bt_differential;
 mod engine_cli;
+mod lift;
 mod plugins;
 mod run_sim;
 mod run_ur3e;
@@ -9,4 +10,3 @@ mod scenario_runner;
 mod support;
 mod tree_files;
 mod validation;
-mod lift;

@@ -1,6 +1,8 @@
 //! DetectRope — the pulling rope from the scene camera (paper §IV-A, SPEC §4.1).
 
-use hoist_engine::{CustomPortType, NodeError, NodeStatus, PortDef, SyncAction, TickCtx, TickResult};
+use hoist_engine::{
+    CustomPortType, NodeError, NodeStatus, PortDef, SyncAction, TickCtx, TickResult,
+};
 
 use crate::perception::{DetectedRope, RopeFitParams, fit_rope};
 use crate::pulling::node_support::{Seeds, skill_context};
@@ -33,7 +35,8 @@ pub struct DetectRope {
 impl DetectRope {
     pub fn ports() -> Vec<PortDef> {
         vec![
-            PortDef::output::<DetectedRope>("rope").doc("the detected rope, elements top-most first"),
+            PortDef::output::<DetectedRope>("rope")
+                .doc("the detected rope, elements top-most first"),
             PortDef::input::<f64>("element_mm")
                 .default("10")
                 .doc("length of one cylinder element (mm)"),

@@ -44,7 +44,8 @@ impl PredictAngle {
                 .optional()
                 .doc("the lift's memory: the previous pull (α_{i−1}, d_{i−1})"),
             PortDef::output::<TiltPrediction>("prediction").doc("the model, for shortening pulls"),
-            PortDef::output::<f64>("max_pull_mm").doc("d̂: the longest pull below the threshold (mm)"),
+            PortDef::output::<f64>("max_pull_mm")
+                .doc("d̂: the longest pull below the threshold (mm)"),
             PortDef::output::<f64>("predicted_tilt_deg")
                 .doc("the tilt after the best pair's pull, shortened (deg)"),
         ]
@@ -76,7 +77,10 @@ impl SyncAction for PredictAngle {
             .last_pull()
             .map(|p| (p.tilt_before_deg, p.distance_m));
         let p = TiltPrediction::new(tilt, threshold, previous, geometry);
-        let planned = pairs.as_ref().and_then(|p| p.pairs.first()).map(|b| b.pull_m);
+        let planned = pairs
+            .as_ref()
+            .and_then(|p| p.pairs.first())
+            .map(|b| b.pull_m);
         let d = planned.map_or(p.max_pull_m, |d| p.limit(d));
         let predicted = p.predict_deg(d);
         tracing::info!(
@@ -84,7 +88,11 @@ impl SyncAction for PredictAngle {
             threshold_deg = threshold,
             max_pull_mm = p.max_pull_m * 1e3,
             predicted_deg = predicted,
-            model = if matches!(p.model, TiltModel::Previous { .. }) { "previous pull" } else { "geometry" },
+            model = if matches!(p.model, TiltModel::Previous { .. }) {
+                "previous pull"
+            } else {
+                "geometry"
+            },
             "tilt predicted"
         );
         if t.port_entry("max_pull_mm").is_some() {

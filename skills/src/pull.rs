@@ -105,7 +105,9 @@ impl StatefulAction for Pull {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("Pull polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "Pull polled without an action",
+            ));
         };
         let outcome = r.poll();
         if matches!(outcome, Ok(Progress::Running)) {

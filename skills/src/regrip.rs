@@ -37,7 +37,8 @@ pub struct Regrip {
 
 impl Regrip {
     pub fn ports() -> Vec<PortDef> {
-        let mut p = vec![PortDef::input::<String>("arm").doc("the arm that regrips: left or right")];
+        let mut p =
+            vec![PortDef::input::<String>("arm").doc("the arm that regrips: left or right")];
         p.extend(common_ports());
         p
     }
@@ -63,7 +64,9 @@ impl StatefulAction for Regrip {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("Regrip polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "Regrip polled without an action",
+            ));
         };
         match r.poll() {
             Ok(Progress::Running) => Ok(NodeStatus::Running),

@@ -10,8 +10,8 @@ use crate::context::SkillContext;
 use crate::perception::DetectedRope;
 use crate::pulling::node_support::{Seeds, arm_input, skill_context};
 use crate::pulling::{
-    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, Measured, PlanningTimes,
-    PullingError, ScoreSettings, Weights, initial_grasp, measure, scene, score_goals,
+    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, Measured, PlanningTimes, PullingError,
+    ScoreSettings, Weights, initial_grasp, measure, scene, score_goals,
 };
 
 /// How close to an invalidated grasp point an element counts as invalidated (m).
@@ -155,12 +155,18 @@ pub fn score_pairs(
         radius_m: INVALID_RADIUS_M,
         approach_m: crate::pulling::MotionSettings::default().approach_m,
         other_grip: m.holds[other.index()].then(|| {
-            nalgebra::Point3::from(ctx.robot.tcp_pose(other, &m.q[other.index()]).translation.vector)
+            nalgebra::Point3::from(
+                ctx.robot
+                    .tcp_pose(other, &m.q[other.index()])
+                    .translation
+                    .vector,
+            )
         }),
     };
     let guide = ctx.robot.layout().guide_sheave;
     let t0 = std::time::Instant::now();
-    let (initial, init) = initial_grasp(&sc, arm, &ctx.grasps, rope, &guide, &m.q[i], held, &exclude)?;
+    let (initial, init) =
+        initial_grasp(&sc, arm, &ctx.grasps, rope, &guide, &m.q[i], held, &exclude)?;
     let t_init = t0.elapsed().as_secs_f64();
     let settings = ScoreSettings {
         weights: req.weights,

@@ -33,7 +33,8 @@ pub struct SwitchArm {
 
 impl SwitchArm {
     pub fn ports() -> Vec<PortDef> {
-        let mut p = vec![PortDef::input::<String>("to").doc("the arm that takes the rope: left or right")];
+        let mut p =
+            vec![PortDef::input::<String>("to").doc("the arm that takes the rope: left or right")];
         p.extend(common_ports());
         p
     }
@@ -59,7 +60,9 @@ impl StatefulAction for SwitchArm {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("SwitchArm polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "SwitchArm polled without an action",
+            ));
         };
         match r.poll() {
             Ok(Progress::Running) => Ok(NodeStatus::Running),

@@ -78,8 +78,10 @@ mod tests {
         log.pulls.push(pull());
         log.complete_last(12.0);
         log.complete_last(12.5); // a second reading completes nothing more
-        log.tumble = Some(json!({"points": [{"tilt_deg": 57, "contact_mm": 120, "f1_n": [3, 4]}],
-                                 "planning_s": 0.01}));
+        log.tumble = Some(
+            json!({"points": [{"tilt_deg": 57, "contact_mm": 120, "f1_n": [3, 4]}],
+                                 "planning_s": 0.01}),
+        );
         let r = read_log(&log);
         assert_eq!(r.pulls.len(), 1);
         assert_eq!(r.pulls[0].tilt_after_deg, Some(12.0));
@@ -124,6 +126,10 @@ mod tests {
         let r = read_log(&log);
         assert!(r.tumble.is_none());
         assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
-        assert!(r.warnings[0].starts_with("skill log tumble"), "{:?}", r.warnings);
+        assert!(
+            r.warnings[0].starts_with("skill log tumble"),
+            "{:?}",
+            r.warnings
+        );
     }
 }

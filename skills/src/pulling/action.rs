@@ -14,7 +14,7 @@
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-use hoist_robot::{ArmId, GraspSet, Joints, PlanningScene, init_grasps, ik::joint_distance_sq};
+use hoist_robot::{ArmId, GraspSet, Joints, PlanningScene, ik::joint_distance_sq, init_grasps};
 use nalgebra::{Isometry3, Point3};
 
 use super::error::PullingError;
@@ -228,7 +228,9 @@ fn plan_regrip(inp: &ActionInput<'_>, arm: ArmId) -> Result<ActionPlan, PullingE
     });
     let mut tally = Tally::default();
     for (k, c) in cands.iter().take(s.max_tries).enumerate() {
-        let Some(g) = grasps.get(c.grasp) else { continue };
+        let Some(g) = grasps.get(c.grasp) else {
+            continue;
+        };
         let tcp = inp.pairs.init.pose * g.element_t_tcp;
         match plan_approach(
             &sc,
@@ -274,8 +276,14 @@ fn push_approach(
     let ms = &s.motion;
     let transfer = timed(sc, arm, &a.transfer, ms.speed_scale, None)
         .map_err(|e| PullingError::Input(e.to_string()))?;
-    let straight = timed(sc, arm, &a.straight, ms.speed_scale, Some(ms.approach_speed_m_s))
-        .map_err(|e| PullingError::Input(e.to_string()))?;
+    let straight = timed(
+        sc,
+        arm,
+        &a.straight,
+        ms.speed_scale,
+        Some(ms.approach_speed_m_s),
+    )
+    .map_err(|e| PullingError::Input(e.to_string()))?;
     steps.push(Step::Move {
         arm,
         what: "transfer to the rope",
@@ -328,7 +336,13 @@ fn plan_pairs(
     }
     // Holding the rope, the arm can only pull with the grasp it has.
     let fixed = held.then(|| {
-        super::scoring::held_grasp(&inp.ctx.robot, arm, &inp.ctx.grasps, &pairs.init.pose, &m.q[i])
+        super::scoring::held_grasp(
+            &inp.ctx.robot,
+            arm,
+            &inp.ctx.grasps,
+            &pairs.init.pose,
+            &m.q[i],
+        )
     });
     for (k, pair) in pairs.pairs.iter().enumerate() {
         let mut grasps = pair.grasps.clone();
@@ -420,7 +434,10 @@ fn plan_candidate(
     let guide = inp.pairs.guide;
     let init = &inp.pairs.init;
     let grasp = ctx.grasps.get(g.grasp).ok_or(MotionFailure::PreGraspIk)?;
-    let seed = inp.seed.wrapping_mul(1_000_003).wrapping_add(attempt * 7919);
+    let seed = inp
+        .seed
+        .wrapping_mul(1_000_003)
+        .wrapping_add(attempt * 7919);
 
     // The pull, shortened by the prediction (paper eq. changepullinglength).
     let d = inp.prediction.map_or(pair.pull_m, |p| p.limit(pair.pull_m));
@@ -492,7 +509,10 @@ fn plan_candidate(
         )?;
         let traj = timed(&after, other, &path, ms.speed_scale, None)
             .map_err(|_| MotionFailure::Retreat)?;
-        steps.push(Step::Release { arm: other, keeper: arm });
+        steps.push(Step::Release {
+            arm: other,
+            keeper: arm,
+        });
         steps.push(Step::Settle(s.settle_s));
         steps.push(Step::VerifyHold(arm, "after the other arm let go"));
         steps.push(Step::Move {
@@ -514,9 +534,7 @@ fn plan_candidate(
     };
     // Yes²: the other arm (free by now) is in the way of the lifted plate: move it first.
     let other_hit_by_plate = |sc: &PlanningScene, q: &Joints| {
-        lifted_scenes(sc)
-            .iter()
-            .any(|l| l.check(other, q).is_err())
+        lifted_scenes(sc).iter().any(|l| l.check(other, q).is_err())
     };
     let mut path = match plan_pull(&after, &lifted_scenes(&after), arm, &q_start, &goal_tcp, ms) {
         Ok(p) if !other_hit_by_plate(&after, &q_other) => Ok(p),
@@ -558,9 +576,9 @@ fn plan_candidate(
     }
     // Can the other arm take the rope over where this pull leaves it? (Not needed after the
     // last pull.)
-    let last = predicted.zip(inp.prediction).is_some_and(|(p, pr)| {
-        p >= pr.threshold_deg - s.last_pull_margin_deg
-    });
+    let last = predicted
+        .zip(inp.prediction)
+        .is_some_and(|(p, pr)| p >= pr.threshold_deg - s.last_pull_margin_deg);
     let handed = last
         || !s.check_hand_over
         || can_take_over(inp, other, arm, &q_end, &q_other, &goal, tilt_later);

@@ -7,9 +7,7 @@
 //! states: an arm that holds the rope opens only if the other arm holds it too (its gripper
 //! reports the rope between its fingers) or the rope carries no load.
 
-use hoist_robot::{
-    ArmId, Backend, GripperCommand, JointTrajectory, Joints, MotionState, Robot,
-};
+use hoist_robot::{ArmId, Backend, GripperCommand, JointTrajectory, Joints, MotionState, Robot};
 use nalgebra::Point3;
 
 use super::error::PullingError;
@@ -144,7 +142,12 @@ impl Executor {
             let f = be.wrench(arm)?.force.norm();
             let i = arm.index();
             self.max_force_n[i] = self.max_force_n[i].max(f);
-            if let Some((Step::Move { arm: a, pull: true, .. }, _)) = &self.current
+            if let Some((
+                Step::Move {
+                    arm: a, pull: true, ..
+                },
+                _,
+            )) = &self.current
                 && *a == arm
             {
                 self.pull.max_force_n = self.pull.max_force_n.max(f);
@@ -168,7 +171,9 @@ impl Executor {
 
     fn tcp(&self, be: &mut dyn Backend, arm: ArmId) -> Result<Point3<f64>, PullingError> {
         let q = be.joint_state(arm)?.q;
-        Ok(Point3::from(self.robot.tcp_pose(arm, &q).translation.vector))
+        Ok(Point3::from(
+            self.robot.tcp_pose(arm, &q).translation.vector,
+        ))
     }
 
     fn start(&mut self, be: &mut dyn Backend, step: &Step) -> Result<(), PullingError> {
@@ -196,9 +201,10 @@ impl Executor {
             } => {
                 let q = be.joint_state(*arm)?.q;
                 let mut traj = trajectory.clone();
-                let first = traj.points.first_mut().ok_or_else(|| {
-                    PullingError::Input(format!("the {what} has no waypoints"))
-                })?;
+                let first = traj
+                    .points
+                    .first_mut()
+                    .ok_or_else(|| PullingError::Input(format!("the {what} has no waypoints")))?;
                 if !close_to(&first.q, &q) {
                     return Err(PullingError::MotionFailed {
                         arm: *arm,
@@ -293,7 +299,11 @@ impl Executor {
                         self.pull.to = Some(self.tcp(be, *arm)?);
                         self.pull.end_s = be.now_s();
                     }
-                    return Err(PullingError::MotionFailed { arm: *arm, what, reason });
+                    return Err(PullingError::MotionFailed {
+                        arm: *arm,
+                        what,
+                        reason,
+                    });
                 }
             },
         })
@@ -301,7 +311,9 @@ impl Executor {
 }
 
 fn close_to(a: &Joints, b: &Joints) -> bool {
-    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= START_TOLERANCE)
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x - y).abs() <= START_TOLERANCE)
 }
 
 /// SPEC §4's invariant, checked on measured states: `arm` may open only if it does not hold the

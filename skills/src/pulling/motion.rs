@@ -91,13 +91,12 @@ impl MotionFailure {
     /// The failure of a straight pull.
     pub fn of_pull(e: &PlanError) -> MotionFailure {
         match e {
-            PlanError::LineInCollision { collision, .. } | PlanError::StartInCollision(collision) => {
-                match collision.other.kind() {
-                    BodyKind::Plate => MotionFailure::PullHitsPlate,
-                    BodyKind::OtherArm => MotionFailure::PullHitsOtherArm,
-                    _ => MotionFailure::PullCollision,
-                }
-            }
+            PlanError::LineInCollision { collision, .. }
+            | PlanError::StartInCollision(collision) => match collision.other.kind() {
+                BodyKind::Plate => MotionFailure::PullHitsPlate,
+                BodyKind::OtherArm => MotionFailure::PullHitsOtherArm,
+                _ => MotionFailure::PullCollision,
+            },
             _ => MotionFailure::PullWorkspace,
         }
     }
@@ -138,7 +137,10 @@ pub fn plan_approach(
     let robot = scene.robot();
     let pre = pre_grasp(tcp, s.approach_m);
     let sols = robot.ik_tcp_branches(arm, &pre, 1 << branch.index());
-    let q_pre = wrap_near(&sols.branch(branch).ok_or(MotionFailure::PreGraspIk)?.q, q_hint);
+    let q_pre = wrap_near(
+        &sols.branch(branch).ok_or(MotionFailure::PreGraspIk)?.q,
+        q_hint,
+    );
     if let Err(c) = scene.check(arm, &q_pre) {
         tracing::debug!(%arm, collision = %c, "pre-grasp pose in collision");
         return Err(MotionFailure::PreGraspCollision);
@@ -169,8 +171,8 @@ pub fn plan_pull(
     tcp: &Isometry3<f64>,
     s: &MotionSettings,
 ) -> Result<Vec<Joints>, MotionFailure> {
-    let plan = straight_line(scene, arm, q_start, tcp, &s.line)
-        .map_err(|e| MotionFailure::of_pull(&e))?;
+    let plan =
+        straight_line(scene, arm, q_start, tcp, &s.line).map_err(|e| MotionFailure::of_pull(&e))?;
     let q_end = plan.path.last().ok_or(MotionFailure::PullWorkspace)?;
     for sc in std::iter::once(scene).chain(later) {
         let c = sc.clearance(arm, q_end);
@@ -242,8 +244,9 @@ pub fn retreat_targets(
         .ik_tcp(arm, &robot.tcp_pose(arm, q_now))
         .iter()
         .min_by(|a, b| {
-            hoist_robot::ik::joint_distance_sq(&wrap_near(&a.q, q_now), q_now)
-                .total_cmp(&hoist_robot::ik::joint_distance_sq(&wrap_near(&b.q, q_now), q_now))
+            hoist_robot::ik::joint_distance_sq(&wrap_near(&a.q, q_now), q_now).total_cmp(
+                &hoist_robot::ik::joint_distance_sq(&wrap_near(&b.q, q_now), q_now),
+            )
         })
         .map(|s| s.branch);
     let in_branch = |tcp: &Isometry3<f64>| -> Option<Joints> {

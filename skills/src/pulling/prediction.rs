@@ -153,7 +153,13 @@ impl TiltPrediction {
 /// The tilt (rad) of the rigid model after pulling `d` from tilt `from` (rad): the α at which
 /// |pin − M(α)| = |pin − M(from)| − d / falls, M the hooked edge (bisection; capped where the
 /// edge comes nearest to the pin).
-pub fn geometric_tilt(plate: &PlateKnowledge, pin: &Point3<f64>, falls: u32, from: f64, d: f64) -> f64 {
+pub fn geometric_tilt(
+    plate: &PlateKnowledge,
+    pin: &Point3<f64>,
+    falls: u32,
+    from: f64,
+    d: f64,
+) -> f64 {
     let dist = |a: f64| (pin - plate.hook_edge_at(a)).norm();
     let target = dist(from) - d / f64::from(falls.max(1));
     let (mut lo, mut hi) = (from, from.max(89f64.to_radians()));

@@ -163,7 +163,10 @@ impl Running {
     /// rope is invalidated.
     pub fn memory_after_failure(&mut self, e: &PullingError) -> Option<LiftMemory> {
         let mut mem = self.inputs.memory.clone()?;
-        if matches!(e, PullingError::MissedRope { .. } | PullingError::LostRope { .. }) {
+        if matches!(
+            e,
+            PullingError::MissedRope { .. } | PullingError::LostRope { .. }
+        ) {
             mem.invalidate(
                 self.arm,
                 self.inputs.pairs.init.center(),

@@ -10,7 +10,8 @@
 //! (normalisation of f_length included: l_min and l_max are over all pulling samples).
 
 use hoist_robot::{
-    ArmId, GraspSet, InitGrasps, Joints, PlanningScene, RopeModel, init_grasps, shared_grasps_for_goals,
+    ArmId, GraspSet, InitGrasps, Joints, PlanningScene, RopeModel, init_grasps,
+    shared_grasps_for_goals,
 };
 use nalgebra::{Isometry3, Point3};
 use rayon::prelude::*;
@@ -204,7 +205,9 @@ fn approachable(
         return false;
     };
     let pre = super::motion::pre_grasp(&(pose * g.element_t_tcp), approach_m);
-    let sols = scene.robot().ik_tcp_branches(arm, &pre, 1 << c.branch.index());
+    let sols = scene
+        .robot()
+        .ik_tcp_branches(arm, &pre, 1 << c.branch.index());
     sols.branch(c.branch).is_some_and(|s| {
         let q = hoist_robot::ik::wrap_near(&s.q, &c.q);
         scene.check(arm, &q).is_ok()
@@ -321,10 +324,8 @@ pub fn score_goals(
         let batch = &samples[next..(next + BATCH).min(samples.len())];
         next += batch.len();
         stats.evaluated += batch.len();
-        let frames: Vec<Isometry3<f64>> = batch
-            .iter()
-            .map(|s| goal_element(&s.goal, guide))
-            .collect();
+        let frames: Vec<Isometry3<f64>> =
+            batch.iter().map(|s| goal_element(&s.goal, guide)).collect();
         let shared = shared_grasps_for_goals(scene, init, grasps, &frames);
         // The held grasp at each goal (its own branch, collision-free), computed in parallel.
         let held_goal: Vec<Option<Joints>> = match held {
@@ -365,12 +366,7 @@ pub fn score_goals(
             }
             stats.feasible += 1;
             let n_goal = sh.n_goal();
-            let quality = Quality::new(
-                s.f_length,
-                s.f_load,
-                f_grasps(n_goal, initial.n_init),
-                w,
-            );
+            let quality = Quality::new(s.f_length, s.f_load, f_grasps(n_goal, initial.n_init), w);
             pairs.push(InitGoalPair {
                 goal: s.goal,
                 l_goal_m: s.l,
@@ -386,4 +382,3 @@ pub fn score_goals(
     pairs.truncate(settings.max_pairs);
     (pairs, stats)
 }
-
