@@ -59,7 +59,7 @@ impl SyncAction for DetectPlate {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let hint: Option<f64> = match t.get_input_opt::<f64>("tilt_deg") {
             Ok(h) => h,
             Err(hoist_engine::PortError::EntryNotSet { .. }) => None,

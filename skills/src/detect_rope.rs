@@ -53,7 +53,7 @@ impl SyncAction for DetectRope {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let element: f64 = t.get_input("element_mm")?;
         let noise: f64 = t.get_input("noise_mm")?;
         let cloud = {

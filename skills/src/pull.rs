@@ -96,7 +96,8 @@ impl StatefulAction for Pull {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err((e, memory)) => {
+            Err(failed) => {
+                let (e, memory) = *failed;
                 write_memory(t, memory)?;
                 t.fail_with(e.to_string())
             }

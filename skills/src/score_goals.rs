@@ -78,7 +78,7 @@ impl SyncAction for ScoreGoals {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let arm: ArmId = arm_input(t, "arm")?;
         let rope = t.get_input_arc::<DetectedRope>("rope")?;
         let tilt_deg: f64 = t.get_input("tilt_deg")?;

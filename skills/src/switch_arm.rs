@@ -51,7 +51,8 @@ impl StatefulAction for SwitchArm {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err((e, memory)) => {
+            Err(failed) => {
+                let (e, memory) = *failed;
                 write_memory(t, memory)?;
                 t.fail_with(e.to_string())
             }

@@ -105,11 +105,11 @@ impl Executor {
     pub fn poll(&mut self, be: &mut dyn Backend) -> Result<Progress, PullingError> {
         self.watch_forces(be)?;
         loop {
-            if let Some((step, started)) = self.current.take() {
-                if !self.finished(be, &step, started)? {
-                    self.current = Some((step, started));
-                    return Ok(Progress::Running);
-                }
+            if let Some((step, started)) = self.current.take()
+                && !self.finished(be, &step, started)?
+            {
+                self.current = Some((step, started));
+                return Ok(Progress::Running);
             }
             let Some(step) = self.steps.get(self.next).cloned() else {
                 return Ok(Progress::Done);

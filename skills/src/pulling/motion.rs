@@ -124,6 +124,9 @@ pub fn pre_grasp(tcp: &Isometry3<f64>, approach_m: f64) -> Isometry3<f64> {
 /// Plan `arm` from `q_now` to the grasp `tcp` (world) in IK branch `branch`, near `q_hint`:
 /// RRT-Connect to the pre-grasp pose, then straight onto the rope. `scene` has the arm's
 /// gripper open.
+// The approach's inputs are all independent (scene, arm, start, grasp, branch, hint, settings,
+// seed); a struct would only rename them.
+#[allow(clippy::too_many_arguments)]
 pub fn plan_approach(
     scene: &PlanningScene,
     arm: ArmId,

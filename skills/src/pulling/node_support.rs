@@ -55,7 +55,7 @@ impl Seeds {
         }
     }
 
-    pub fn next(&mut self) -> u64 {
+    pub fn next_seed(&mut self) -> u64 {
         self.calls += 1;
         self.base
             .wrapping_add(self.calls.wrapping_mul(0x9e37_79b9_7f4a_7c15))

@@ -90,10 +90,10 @@ pub fn start(
     mode: Mode,
     mut inputs: Inputs,
     seeds: &mut Seeds,
-) -> Result<Running, (PullingError, Option<LiftMemory>)> {
+) -> Result<Running, Box<(PullingError, Option<LiftMemory>)>> {
     let m = match measure(&ctx.backend) {
         Ok(m) => m,
-        Err(e) => return Err((e.into(), None)),
+        Err(e) => return Err(Box::new((e.into(), None))),
     };
     let tilt = inputs.pairs.tilt_deg.to_radians();
     let planned = {
@@ -104,7 +104,7 @@ pub fn start(
             pairs: &inputs.pairs,
             prediction: inputs.prediction.as_ref(),
             settings: &inputs.settings,
-            seed: seeds.next(),
+            seed: seeds.next_seed(),
         };
         plan_action(&inp, arm, mode)
     };
@@ -138,7 +138,7 @@ pub fn start(
                 }
                 mem
             });
-            Err((e, memory))
+            Err(Box::new((e, memory)))
         }
     }
 }

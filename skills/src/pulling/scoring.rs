@@ -73,6 +73,8 @@ pub struct Exclusions {
 ///
 /// Fails with [`PullingError::RopeExhausted`] when no element qualifies (the paper's final
 /// failure) and [`PullingError::NotInHand`] when a held rope is not where the hand is.
+// The scene, the rope, the arm's state and what to exclude are independent inputs.
+#[allow(clippy::too_many_arguments)]
 pub fn initial_grasp(
     scene: &PlanningScene,
     arm: ArmId,
