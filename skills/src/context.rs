@@ -3,10 +3,11 @@
 
 use std::sync::{Arc, Mutex};
 
-use hoist_robot::{GraspSet, Robot, SceneBox, SharedBackend};
+use hoist_robot::{ArmId, GraspSet, Robot, SceneBox, SharedBackend};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::pulling::{PlanningTimes, Quality};
 use crate::tumble::PlateModel;
 
 /// The world knowledge and the connection the skills share. One per run.
@@ -40,9 +41,91 @@ pub struct PlateKnowledge {
 }
 
 /// Records the skills append during a run; the run assembly turns them into the report's
-/// `pulls` and `tumble` sections (SPEC §7).
+/// `pulls`, `tumble` and `plate` sections (SPEC §7). [`PullRecord`] is the report's `pulls`
+/// entry as it is (the report re-exports it); the tumble's record is the tumbling skill's JSON.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(default)]
 pub struct SkillLog {
-    pub pulls: Vec<serde_json::Value>,
+    /// One record per pulling action (Pull or Regrip), in order.
+    pub pulls: Vec<PullRecord>,
     pub tumble: Option<serde_json::Value>,
+    /// Every tilt DetectPlate measured (deg), in order: on the real robot the report's `plate`
+    /// section comes from these.
+    pub plate_tilts: Vec<f64>,
+}
+
+impl SkillLog {
+    /// A tilt DetectPlate measured: kept in `plate_tilts`, and the tilt after the last action
+    /// that has none yet (the paper's re-recognition after each action).
+    pub fn complete_last(&mut self, tilt_deg: f64) {
+        self.plate_tilts.push(tilt_deg);
+        if let Some(r) = self.pulls.last_mut()
+            && r.tilt_after_deg.is_none()
+        {
+            r.tilt_after_deg = Some(tilt_deg);
+        }
+    }
+}
+
+/// What kind of pulling action a record is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PullKind {
+    /// The rope was pulled.
+    Pull,
+    /// No init-goal pair worked: the arm took hold of the rope at its initial pulling pose
+    /// without pulling.
+    Regrip,
+}
+
+/// One pulling action, as the report's `pulls` entries (SPEC §7) and the paper's Tables II–IV.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PullRecord {
+    pub arm: ArmId,
+    pub kind: PullKind,
+    /// Rope pulled in this action (mm): the growth of the rope's run from the guide sheave to
+    /// the grasping hand, measured from the arm's joints before and after. 0 for a regrip.
+    pub distance_mm: f64,
+    /// Largest hand force during the action (N), from the wrist force/torque sensor.
+    pub force_n: f64,
+    /// Tilt before the action (deg), as DetectPlate measured it.
+    pub tilt_before_deg: f64,
+    /// Tilt after the action (deg), as the next DetectPlate measured it.
+    pub tilt_after_deg: Option<f64>,
+    /// PredictAngle's tilt for the pull made (deg); none for a regrip.
+    pub predicted_tilt_deg: Option<f64>,
+    /// Where the pull ended (mm, world); for a regrip the initial grasp point.
+    pub goal_mm: [f64; 3],
+    /// The goal's qualities; none for a regrip.
+    pub q: Option<Quality>,
+    /// Planning time of the action (s): initial grasps, init-goal pairs, motion — including the
+    /// hand-over (SwitchArm) that prepared it.
+    pub planning_s: PlanningTimes,
+    /// Back-end clock when the action started and ended (s): the run assembly can look up
+    /// ground truth (the simulator's tilt) at these times.
+    pub start_s: f64,
+    pub end_s: f64,
+    /// The other arm was moved away from the lifted plate first (the paper's "Yes²").
+    pub moved_other_arm: bool,
+}
+
+impl PullRecord {
+    /// A record of `kind` by `arm` with nothing measured yet (zeros, no tilts, no qualities).
+    pub fn new(arm: ArmId, kind: PullKind) -> PullRecord {
+        PullRecord {
+            arm,
+            kind,
+            distance_mm: 0.0,
+            force_n: 0.0,
+            tilt_before_deg: 0.0,
+            tilt_after_deg: None,
+            predicted_tilt_deg: None,
+            goal_mm: [0.0; 3],
+            q: None,
+            planning_s: PlanningTimes::default(),
+            start_s: 0.0,
+            end_s: 0.0,
+            moved_other_arm: false,
+        }
+    }
 }
