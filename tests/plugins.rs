@@ -307,6 +307,8 @@ fn crane_skills_from_the_plugin_equal_the_linked_in_ones() {
         for k in ["wall_time_s", "tree_time_s", "ticks"] {
             v.as_object_mut().unwrap().remove(k);
         }
+        // The summary's wall time too (the report keeps it there).
+        v["summary"].as_object_mut().unwrap().remove("wall_time_s");
         v
     };
     assert_eq!(

@@ -1,6 +1,7 @@
 //! What a long run shows while it runs (stderr only, so stdout stays clean for results): a
 //! progress line — back-end time, plate tilt, the node at work — and now and then the
-//! engine's view of the tree with each node's status. Shown only on a terminal, never with
+//! engine's view of the tree with each node's status — and a line per pulling action as it
+//! finishes (arm, rope pulled, hand force, tilt before). Shown only on a terminal, never with
 //! `--quiet`.
 
 use std::io::IsTerminal;
@@ -16,6 +17,8 @@ const LINE_EVERY: Duration = Duration::from_millis(100);
 
 pub struct Progress {
     bar: Option<ProgressBar>,
+    /// Pulling actions already printed.
+    shown: usize,
     last_line: Instant,
     last_view: Instant,
 }
@@ -41,9 +44,28 @@ impl Progress {
         let now = Instant::now();
         Progress {
             bar,
+            shown: 0,
             last_line: now,
             last_view: now,
         }
+    }
+
+    /// Print the pulling actions recorded since the last call, one line each.
+    pub fn actions(&mut self, pulls: &[hoist_skills::context::PullRecord]) {
+        let Some(bar) = &self.bar else { return };
+        for (k, p) in pulls.iter().enumerate().skip(self.shown) {
+            bar.println(format!(
+                "action {}: {} {:?} {:.1} mm, {:.2} N, tilt {:.1}° before, planned in {:.0} ms",
+                k + 1,
+                p.arm,
+                p.kind,
+                p.distance_mm,
+                p.force_n,
+                p.tilt_before_deg,
+                p.planning_s.total() * 1e3
+            ));
+        }
+        self.shown = self.shown.max(pulls.len());
     }
 
     /// Refresh the line (rate-limited); `tilt_deg` when something measures it.

@@ -135,6 +135,7 @@ pub fn run(
             break;
         }
         progress.update(&tree, elapsed, || meter.tilt_now(session));
+        progress.actions(&lock(&session.context.log).pulls);
     }
     progress.finish();
     if !opts.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()) {
