@@ -35,21 +35,47 @@ fn pulling_action(c: &mut Criterion) {
     .expect("the rope is seen")
     .rope;
     let m = measure(&ctx.backend).expect("joints");
-    let memory = LiftMemory::default();
     let settings = ActionSettings::new(&ctx);
+    let request = |seed| ScoreRequest {
+        arm: ArmId::Right,
+        tilt_deg: 0.0,
+        weights: Weights([1.0, 1.0, 1.0]),
+        samples: 300,
+        min_pull_m: 0.05,
+        max_pairs: 30,
+        seed,
+    };
+    // As the tree does: a grasp point whose pairs do not plan is invalidated and the next one
+    // down is tried. The benchmark then times the action at the grasp point that plans.
+    let mut memory = LiftMemory::default();
+    for attempt in 0..5 {
+        let t0 = std::time::Instant::now();
+        let pairs = score_pairs(&ctx, &m, &rope, &memory, &request(1)).expect("pairs");
+        let inp = ActionInput {
+            ctx: &ctx,
+            measured: &m,
+            tilt: 0.0,
+            pairs: &pairs,
+            prediction: None,
+            settings: &settings,
+            seed: 1,
+        };
+        match plan_action(&inp, ArmId::Right, Mode::Pull) {
+            Ok(_) => break,
+            Err(e) => {
+                eprintln!(
+                    "grasp point {attempt} (element {}) does not plan ({e}); {:.0} ms spent",
+                    pairs.init.element,
+                    t0.elapsed().as_secs_f64() * 1e3
+                );
+                memory.invalidate(ArmId::Right, pairs.init.center(), 0.0);
+            }
+        }
+    }
     let mut seed = 0u64;
     let mut plan = || {
         seed += 1;
-        let req = ScoreRequest {
-            arm: ArmId::Right,
-            tilt_deg: 0.0,
-            weights: Weights([1.0, 1.0, 1.0]),
-            samples: 300,
-            min_pull_m: 0.05,
-            max_pairs: 30,
-            seed,
-        };
-        let pairs = score_pairs(&ctx, &m, &rope, &memory, &req).expect("pairs");
+        let pairs = score_pairs(&ctx, &m, &rope, &memory, &request(seed)).expect("pairs");
         let inp = ActionInput {
             ctx: &ctx,
             measured: &m,
