@@ -28,9 +28,17 @@ impl Default for MotionSettings {
         MotionSettings {
             rrt: RrtConfig {
                 max_iterations: 4000,
+                // Shortcutting beyond ~60 tries shortens transfer paths little and costs
+                // milliseconds of edge checks per action.
+                shortcut_attempts: 60,
                 ..RrtConfig::default()
             },
-            line: LineConfig::default(),
+            // 1 cm QP steps: the hand stays within the line's tolerance between them (the
+            // joints interpolate a nearly straight piece), at half the solves of 5 mm steps.
+            line: LineConfig {
+                max_step_m: 0.01,
+                ..LineConfig::default()
+            },
             approach_m: 0.06,
             speed_scale: 0.5,
             approach_speed_m_s: 0.1,
