@@ -71,7 +71,7 @@
       <input_port name="goal_samples" default="{@goal_samples}">goals sampled per action</input_port>
       <input_port name="hand_force_max_n" default="{@hand_force_max_n}">hand force limit (N)</input_port>
       <input_port name="first_arm" default="right">the arm that pulls first</input_port>
-      <input_port name="tolerance_deg" default="1">stop this far below the threshold (deg)</input_port>
+      <input_port name="tolerance_deg" default="2">stop this far below the threshold (deg)</input_port>
       <input_port name="max_turns" default="20">most actions before giving up</input_port>
       <input_port name="grasp_point_attempts" default="3">initial grasp points an arm tries per turn</input_port>
       <output_port name="tilt_deg" default="{@tilt_deg}">the measured tilt (deg)</output_port>

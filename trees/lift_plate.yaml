@@ -65,7 +65,7 @@ models:
       - {input_port: goal_samples, default: "{@goal_samples}", description: "goals sampled per action"}
       - {input_port: hand_force_max_n, default: "{@hand_force_max_n}", description: "hand force limit (N)"}
       - {input_port: first_arm, default: right, description: "the arm that pulls first"}
-      - {input_port: tolerance_deg, default: 1, description: "stop this far below the threshold (deg)"}
+      - {input_port: tolerance_deg, default: 2, description: "stop this far below the threshold (deg)"}
       - {input_port: max_turns, default: 20, description: "most actions before giving up"}
       - {input_port: grasp_point_attempts, default: 3, description: "initial grasp points an arm tries per turn"}
       - {output_port: tilt_deg, default: "{@tilt_deg}", description: "the measured tilt (deg)"}
