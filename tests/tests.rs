@@ -3,6 +3,7 @@
 mod bt_differential;
 mod engine_cli;
 mod plugins;
+mod record;
 mod run_sim;
 mod run_ur3e;
 mod scenario_runner;

@@ -8,6 +8,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::tumble::PlateModel;
+use crate::viz::Viz;
 
 /// The world knowledge and the connection the skills share. One per run.
 pub struct SkillContext {
@@ -26,6 +27,9 @@ pub struct SkillContext {
     pub seed: u64,
     /// What the skills did, for the report.
     pub log: Arc<Mutex<SkillLog>>,
+    /// Where the planners show their goals, chosen pairs and pushes ([`crate::viz`]); a no-op
+    /// unless the run is recorded.
+    pub viz: Viz,
 }
 
 /// The plate as the planner knows it, SI units.

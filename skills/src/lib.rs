@@ -6,12 +6,19 @@
 //! Skills talk to the world only through [`hoist_robot::Backend`]; they never know whether it
 //! is the simulator or the real robot. [`register`] adds them to a registry; the crate also
 //! builds as a plugin library exporting the same registration.
+//!
+//! The planners show their work through [`viz::Viz`] on the skill context
+//! ([`context::SkillContext::viz`]): sampled goals with their quality, the chosen init-goal
+//! pair, the planned push with its forces. It is a no-op unless a sink is attached — the root
+//! package attaches its rerun recorder for `hoist run --record FILE.rrd` — and this crate does
+//! not know what the sink does with them.
 
 pub mod basic;
 pub mod context;
 pub mod perception;
 pub mod register;
 pub mod tumble;
+pub mod viz;
 
 pub use register::register;
 

@@ -24,8 +24,9 @@ pub fn run(args: &RunArgs) -> Outcome {
             return Outcome::BadInput;
         }
     };
+    #[cfg(not(feature = "rerun"))]
     if args.record.is_some() {
-        eprintln!("error: --record needs hoist built with the `rerun` feature");
+        eprintln!("error: {}", crate::run::RECORD_NEEDS_FEATURE);
         return Outcome::BadInput;
     }
     let mut overrides = args.set.clone();
@@ -40,6 +41,7 @@ pub fn run(args: &RunArgs) -> Outcome {
         plugins: args.plugins.clone(),
         trace: args.trace.clone(),
         report: args.report.clone(),
+        record: args.record.clone(),
         quiet: args.quiet,
     };
     let result = execute(&req);

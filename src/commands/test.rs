@@ -138,6 +138,7 @@ pub fn run_case(case: &TestCase, plugins: &PluginArgs) -> TestResult {
         plugins: plugins.clone(),
         trace: None,
         report: None,
+        record: None,
         quiet: true,
     };
     let result = execute_scenario(&case.scenario, &req);

@@ -8,6 +8,7 @@ use hoist_robot::{GraspSet, Layout, Robot, SceneBox, SharedBackend};
 use hoist_sim::{Com, HookCorner, PlateSpec};
 use hoist_skills::context::{PlateKnowledge, SkillContext, SkillLog};
 use hoist_skills::tumble::{ComPosition, HookCorner as PlannerHook, PlateModel};
+use hoist_skills::viz::Viz;
 use nalgebra::{Point3, Vector3};
 
 use super::error::SetupError;
@@ -83,5 +84,6 @@ pub fn skill_context(
         plate,
         seed: scenario.planner.seed,
         log: Arc::new(Mutex::new(SkillLog::default())),
+        viz: Viz::none(),
     })
 }

@@ -16,6 +16,7 @@ mod progress;
 mod request;
 mod run_loop;
 mod session;
+mod watch;
 
 pub use assembly::Assembly;
 pub use clock::BackendClock;
@@ -25,3 +26,7 @@ pub use planner_keys::{PLANNER_KEYS, planner_entries, write_planner_keys};
 pub use request::{BackendChoice, RunRequest, RunResult, execute, execute_scenario};
 pub use run_loop::{RunOptions, RunOutcome, run};
 pub use session::{Session, World};
+pub use watch::{Attach, RunWatcher};
+
+/// Why `--record` is refused by a hoist built without the `rerun` feature.
+pub const RECORD_NEEDS_FEATURE: &str = "--record needs hoist built with the `rerun` feature";

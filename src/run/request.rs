@@ -12,11 +12,15 @@ use super::clock::BackendClock;
 use super::error::{RunError, SetupError};
 use super::run_loop::{RunOptions, run};
 use super::session::Session;
+use super::watch::{Attach, RunWatcher};
 use crate::cli::PluginArgs;
 use crate::commands::common;
 use crate::exit::Outcome;
 use crate::report::Report;
 use crate::scenario::{self, Scenario, Substitutions};
+
+/// A recorder's attachments and the recorder (none when the run is not recorded).
+type Recording = (Attach, Option<Box<dyn RunWatcher>>);
 
 /// Which back end a run uses.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,6 +43,8 @@ pub struct RunRequest {
     pub plugins: PluginArgs,
     pub trace: Option<PathBuf>,
     pub report: Option<PathBuf>,
+    /// Record the run for the rerun viewer here (needs the `rerun` feature).
+    pub record: Option<PathBuf>,
     pub quiet: bool,
 }
 
@@ -82,11 +88,15 @@ pub fn execute(req: &RunRequest) -> RunResult {
 /// report; the trace if asked.
 pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
     let tree = &req.tree;
+    let (attach, mut recorder) = match open_recorder(req, scenario) {
+        Ok(r) => r,
+        Err(e) => return RunResult::refused(tree, Outcome::BadInput, e),
+    };
     let session = match &req.backend {
-        BackendChoice::Sim => Session::sim(scenario),
+        BackendChoice::Sim => Session::sim(scenario, attach),
         BackendChoice::Ur3e { robot_file } => RobotFile::load(robot_file)
             .map_err(SetupError::RobotFile)
-            .and_then(|file| Session::ur3e(scenario, &file)),
+            .and_then(|file| Session::ur3e(scenario, &file, attach)),
     };
     let session = match session {
         Ok(s) => s,
@@ -121,7 +131,7 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
         trace: req.trace.clone(),
         quiet: req.quiet,
     };
-    match run(&session, &assembly, &clock, &opts) {
+    match run(&session, &assembly, &clock, &opts, recorder.as_deref_mut()) {
         Ok(out) => RunResult {
             outcome: if out.report.succeeded() {
                 Outcome::Success
@@ -147,6 +157,31 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
             r
         }
         Err(e) => RunResult::refused(tree, Outcome::BadInput, e.to_string()),
+    }
+}
+
+/// The recorder `req.record` asks for, its file created: what it attaches to the session, and
+/// the recorder to tell where the run is.
+#[cfg(feature = "rerun")]
+fn open_recorder(req: &RunRequest, scenario: &Scenario) -> Result<Recording, String> {
+    let Some(path) = &req.record else {
+        return Ok((Attach::default(), None));
+    };
+    let tree = req.tree.display();
+    let name = match &scenario.name {
+        Some(s) => format!("{tree} in {s}"),
+        None => tree.to_string(),
+    };
+    let recorder = crate::record::Recorder::create(path, &name)?;
+    Ok((recorder.attach(), Some(Box::new(recorder))))
+}
+
+/// Without the SDK there is no recorder: asking for one is bad input.
+#[cfg(not(feature = "rerun"))]
+fn open_recorder(req: &RunRequest, _scenario: &Scenario) -> Result<Recording, String> {
+    match req.record {
+        Some(_) => Err(super::RECORD_NEEDS_FEATURE.to_owned()),
+        None => Ok((Attach::default(), None)),
     }
 }
 

@@ -17,6 +17,7 @@ use super::error::RunError;
 use super::planner_keys::write_planner_keys;
 use super::progress::{Progress, running_node};
 use super::session::{Session, World};
+use super::watch::RunWatcher;
 use crate::report::{FailureReport, PlateReport, Report, RunInfo, Status, Summary, read_log};
 
 /// What a run writes and shows.
@@ -55,12 +56,13 @@ fn write_error(path: &std::path::Path, source: std::io::Error) -> RunError {
 
 /// Build the tree and run it on the session's back end. The trace is written whatever the
 /// outcome (empty when the tree does not load); the report is returned for the caller to
-/// print and write.
+/// print and write. `watcher` (the recorder) is told where the run is.
 pub fn run(
     session: &Session,
     assembly: &Assembly,
     clock: &Arc<BackendClock>,
     opts: &RunOptions,
+    mut watcher: Option<&mut dyn RunWatcher>,
 ) -> Result<RunOutcome, RunError> {
     let wall = Instant::now();
     let mut tree = match assembly.build(&opts.tree) {
@@ -92,7 +94,13 @@ pub fn run(
     let mut ticks = 0u64;
     let mut status = NodeStatus::Idle;
     let period = Duration::from_secs_f64(session.tick_s);
+    if let Some(w) = watcher.as_deref_mut() {
+        w.started(session, &mut tree, start_s);
+    }
     while stop.is_none() {
+        if let Some(w) = watcher.as_deref_mut() {
+            w.before_tick(session, clock.now_s());
+        }
         status = tree.tick_once();
         ticks += 1;
         meter.sample(session);
@@ -137,6 +145,7 @@ pub fn run(
         progress.update(&tree, elapsed, || meter.tilt_now(session));
     }
     progress.finish();
+    let watched = watcher.map(|w| w.finished(session, clock.now_s()));
     if !opts.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         eprint!("{}", status_view(&tree));
     }
@@ -166,7 +175,10 @@ pub fn run(
             .unwrap_or_else(|e| e.into_inner());
         serde_json::to_value(&*log).unwrap_or_default()
     };
-    let records = read_log(&log);
+    let mut records = read_log(&log);
+    if let Some(Err(e)) = watched {
+        records.warnings.push(e);
+    }
     let mut summary = Summary::from_records(&records.pulls, records.tumble.as_ref());
     summary.sim_time_s = clock.now_s() - start_s;
     summary.wall_time_s = wall.elapsed().as_secs_f64();

@@ -11,6 +11,7 @@ use nalgebra::Vector3;
 
 use super::context::skill_context;
 use super::error::SetupError;
+use super::watch::Attach;
 use crate::scenario::{PlannerSettings, Scenario};
 
 /// What the report's measured numbers come from.
@@ -42,7 +43,7 @@ pub const ROBOT_TICK_S: f64 = 0.01;
 impl Session {
     /// The scenario's simulated world. The skills get the plate's pivot edge where the
     /// simulator actually placed it.
-    pub fn sim(scenario: &Scenario) -> Result<Session, SetupError> {
+    pub fn sim(scenario: &Scenario, mut attach: Attach) -> Result<Session, SetupError> {
         let sim = scenario.build_sim()?;
         let placed = {
             let pose = sim.ground_truth().plate_pose;
@@ -52,12 +53,14 @@ impl Session {
         };
         let sim = Arc::new(Mutex::new(sim));
         let backend: SharedBackend = sim.clone();
-        let context = skill_context(
+        let backend = attach.wrap(backend);
+        let mut context = skill_context(
             scenario,
             scenario.layout().clone(),
             backend.clone(),
             Some(placed),
         )?;
+        context.viz = attach.viz;
         Ok(Session {
             backend,
             world: World::Sim(sim),
@@ -71,14 +74,20 @@ impl Session {
 
     /// The two controllers of `robot` (connected and pre-flight checked), in the scenario's
     /// layout with the robot file's arm bases.
-    pub fn ur3e(scenario: &Scenario, robot: &RobotFile) -> Result<Session, SetupError> {
+    pub fn ur3e(
+        scenario: &Scenario,
+        robot: &RobotFile,
+        mut attach: Attach,
+    ) -> Result<Session, SetupError> {
         let mut layout = scenario.layout().clone();
         for arm in ArmId::BOTH {
             layout.arm_base[arm.index()] = robot.arm(arm).base;
         }
         let backend = Ur3eBackend::connect(robot).map_err(SetupError::Connect)?;
         let backend: SharedBackend = Arc::new(Mutex::new(backend));
-        let context = skill_context(scenario, layout, backend.clone(), None)?;
+        let backend = attach.wrap(backend);
+        let mut context = skill_context(scenario, layout, backend.clone(), None)?;
+        context.viz = attach.viz;
         Ok(Session {
             backend,
             world: World::Robot,
