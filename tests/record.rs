@@ -113,9 +113,12 @@ fn a_recorded_run_reads_back_with_its_entities_over_the_whole_run() {
         .latest::<Scalar>("/plots/tilt_deg", &Scalars::descriptor_scalars())
         .expect("tilt");
     let final_tilt = r["plate"]["final_tilt_deg"].as_f64().expect("tilt");
-    assert!((last_tilt[0].0.0 - final_tilt).abs() < 1e-9, "{last_tilt:?}");
+    assert!(
+        (last_tilt[0].0.0 - final_tilt).abs() < 1e-9,
+        "{last_tilt:?}"
+    );
     assert!(final_tilt > 5.0, "the pull tilted the plate");
-    for lane in [&grasp, "/tree/0_basic_pull"] {
+    for lane in [grasp, "/tree/0_basic_pull"] {
         let state = db
             .latest::<Text>(lane, &StateChange::descriptor_state())
             .unwrap_or_else(|| panic!("no state in {lane}"));

@@ -142,7 +142,10 @@ mod tests {
 
     impl PlanSink for Collect {
         fn goals(&self, arm: ArmId, goals: &[GoalSample]) {
-            self.0.lock().unwrap().push(Call::Goals(arm, goals.to_vec()));
+            self.0
+                .lock()
+                .unwrap()
+                .push(Call::Goals(arm, goals.to_vec()));
         }
         fn init_goal(&self, pair: &InitGoalPair) {
             self.0.lock().unwrap().push(Call::Pair(*pair));

@@ -5,11 +5,11 @@
 
 use std::sync::{Arc, Mutex, MutexGuard};
 
+use super::rr::Points3D;
 use hoist_robot::{
     ArmId, Backend, BackendError, GripperCommand, GripperState, JointState, JointTrajectory,
     MotionState, PointCloud, SharedBackend, Wrench,
 };
-use super::rr::Points3D;
 
 use super::convert::point;
 use super::stream::Stream;

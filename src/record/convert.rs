@@ -1,7 +1,7 @@
 //! nalgebra (f64, SI) to rerun (f32) at one boundary, and the colours of the recording.
 
-use nalgebra::{Isometry3, Point3, Vector3};
 use super::rr::{Quaternion, Rgba32, Transform3D};
+use nalgebra::{Isometry3, Point3, Vector3};
 
 pub fn point(p: &Point3<f64>) -> [f32; 3] {
     [p.x as f32, p.y as f32, p.z as f32]

@@ -52,6 +52,7 @@ pub use tree::{TREE, TREE_LOG, node_entities};
 use crate::run::{Attach, RunWatcher, Session, World};
 use planner::PlanRecorder;
 use stream::Stream;
+use tree::TreeTimeline;
 
 /// Back-end time between recorded steps (s): 20 Hz, smooth in the viewer and a few MB for a
 /// minute-long run.
@@ -94,10 +95,15 @@ impl RunWatcher for Recorder {
     fn started(&mut self, session: &Session, tree: &mut Tree, time_s: f64) {
         scene::log_scene(&self.stream, &session.context);
         if let World::Sim(sim) = &session.world {
-            let half = sim.lock().unwrap_or_else(|e| e.into_inner()).plate_geometry().half;
+            let half = sim
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .plate_geometry()
+                .half;
             scene::log_plate(&self.stream, &half);
         }
-        tree.add_observer(Box::new(tree::TreeTimeline::new(self.stream.clone(), tree)));
+        let timeline = TreeTimeline::new(self.stream.clone(), tree);
+        tree.add_observer(Box::new(timeline));
         self.step(session, time_s);
     }
 

@@ -5,9 +5,9 @@
 
 use std::sync::Arc;
 
+use super::rr::{Arrows3D, LineStrips3D, Points3D};
 use hoist_robot::ArmId;
 use hoist_skills::viz::{GoalSample, InitGoalPair, PlanSink, PushPlanView};
-use super::rr::{Arrows3D, LineStrips3D, Points3D};
 
 use super::convert::{self, point, quality_colour, vector};
 use super::scene::arm_colour;
@@ -61,15 +61,19 @@ impl PlanSink for PlanRecorder {
         let forces: Vec<_> = plan.steps.iter().flat_map(|s| &s.forces).collect();
         self.stream.log_now(
             "world/planner/push/forces",
-            &Arrows3D::from_vectors(forces.iter().map(|f| vector(&(f.force * FORCE_SCALE_M_PER_N))))
-                .with_origins(forces.iter().map(|f| point(&f.at)))
-                .with_labels(
-                    forces
-                        .iter()
-                        .map(|f| format!("{} {:.1} N", f.name, f.force.norm())),
-                )
-                .with_show_labels(false)
-                .with_radii([0.002_f32]),
+            &Arrows3D::from_vectors(
+                forces
+                    .iter()
+                    .map(|f| vector(&(f.force * FORCE_SCALE_M_PER_N))),
+            )
+            .with_origins(forces.iter().map(|f| point(&f.at)))
+            .with_labels(
+                forces
+                    .iter()
+                    .map(|f| format!("{} {:.1} N", f.name, f.force.norm())),
+            )
+            .with_show_labels(false)
+            .with_radii([0.002_f32]),
         );
     }
 }

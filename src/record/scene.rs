@@ -3,12 +3,12 @@
 //! every arm link (from the URDF's collision primitives) and of the plate, under entities whose
 //! transforms [`super::state`] moves.
 
-use hoist_robot::{ArmId, CollisionShape, Primitive, Robot, SceneBox};
-use hoist_skills::context::SkillContext;
 use super::rr::{
     Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, EntityPath, FillMode, Pinhole, Points3D,
     Quaternion, Rgba32, ViewCoordinates,
 };
+use hoist_robot::{ArmId, CollisionShape, Primitive, Robot, SceneBox};
+use hoist_skills::context::SkillContext;
 
 use super::convert::{self, point, transform, vector};
 use super::stream::Stream;
@@ -78,10 +78,13 @@ fn log_boxes(stream: &Stream, entity: &str, boxes: &[SceneBox], colour: Rgba32) 
     });
     stream.log_static(
         entity,
-        &Boxes3D::from_centers_and_half_sizes(centres, boxes.iter().map(|b| vector(&b.half_extents)))
-            .with_quaternions(quats)
-            .with_colors([colour])
-            .with_fill_mode(FillMode::Solid),
+        &Boxes3D::from_centers_and_half_sizes(
+            centres,
+            boxes.iter().map(|b| vector(&b.half_extents)),
+        )
+        .with_quaternions(quats)
+        .with_colors([colour])
+        .with_fill_mode(FillMode::Solid),
     );
 }
 

@@ -4,9 +4,9 @@
 //! end, and the tackle from the pulley pin to the hook and the plate), the plate's tilt and the
 //! hand forces it measures.
 
-use hoist_robot::{ArmId, Backend};
-use hoist_sim::Sim;
 use super::rr::{LineStrips3D, Scalars};
+use hoist_robot::ArmId;
+use hoist_sim::Sim;
 
 use super::convert::{self, point, transform};
 use super::scene::link_entity;
@@ -82,6 +82,10 @@ fn log_sim(stream: &Stream, sim: &Sim, time_s: f64) {
 pub fn log_state(stream: &Stream, session: &Session, time_s: f64) {
     log_arms(stream, session, time_s);
     if let World::Sim(sim) = &session.world {
-        log_sim(stream, &sim.lock().unwrap_or_else(|e| e.into_inner()), time_s);
+        log_sim(
+            stream,
+            &sim.lock().unwrap_or_else(|e| e.into_inner()),
+            time_s,
+        );
     }
 }

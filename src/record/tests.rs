@@ -1,7 +1,7 @@
 //! The recorder against a real simulated session, read back with rerun's own reader: the
 //! camera frames a skill takes, the planners' data, the arm links.
 
-use hoist_robot::{ArmId, Backend};
+use hoist_robot::ArmId;
 use hoist_skills::viz::{ForceArrow, GoalSample, InitGoalPair, PushPlanView, PushStep};
 use nalgebra::{Point3, Vector3};
 
@@ -30,7 +30,12 @@ fn a_recorded_session_holds_the_frames_the_skills_took_and_the_planners_data() {
         .advance(0.2)
         .expect("advance");
     // What a skill does: take a frame, then plan.
-    let cloud = session.backend.lock().unwrap().point_cloud().expect("frame");
+    let cloud = session
+        .backend
+        .lock()
+        .unwrap()
+        .point_cloud()
+        .expect("frame");
     assert!(cloud.points.len() > 100, "{} points", cloud.points.len());
     rec.before_tick(&session, 0.2);
     let goals = [0.2, 0.9, 0.5].map(|q| GoalSample {
@@ -82,13 +87,18 @@ fn a_recorded_session_holds_the_frames_the_skills_took_and_the_planners_data() {
     }
 
     // The frame as the skill got it, at the frame's time.
-    let points: Vec<Position3D> = batch(&db, "/world/point_cloud", Points3D::descriptor_positions());
+    let points: Vec<Position3D> =
+        batch(&db, "/world/point_cloud", Points3D::descriptor_positions());
     assert_eq!(points.len(), cloud.points.len());
     let p = cloud.points[0];
     assert!((points[0].x() - p.x as f32).abs() < 1e-6);
     let (t0, t1) = db.time_range_s().expect("time line");
     assert!(t0.abs() < 1e-9 && (t1 - 0.2).abs() < 1e-6, "{t0}..{t1}");
-    assert!((cloud.stamp_s - 0.2).abs() < 1e-6, "stamp {}", cloud.stamp_s);
+    assert!(
+        (cloud.stamp_s - 0.2).abs() < 1e-6,
+        "stamp {}",
+        cloud.stamp_s
+    );
 
     // Goals coloured by Q: the best green, the worst red.
     let colours: Vec<Color> = batch(

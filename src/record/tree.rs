@@ -7,10 +7,10 @@
 
 use std::sync::Arc;
 
-use hoist_engine::{NodeStatus, Observer, Transition, Tree};
 use super::rr::{
     EntityPath, EntityPathPart, StateChange, StateConfiguration, TextLog, TextLogLevel,
 };
+use hoist_engine::{NodeStatus, Observer, Transition, Tree};
 
 use super::stream::Stream;
 
