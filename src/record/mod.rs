@@ -29,6 +29,7 @@ mod camera;
 mod convert;
 mod planner;
 mod read;
+mod rr;
 mod scene;
 mod state;
 mod stream;

@@ -10,5 +10,7 @@ pub use re_sdk_types::archetypes::{
     Arrows3D, Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Pinhole, Points3D,
     Scalars, StateChange, StateConfiguration, TextLog, Transform3D, ViewCoordinates,
 };
-pub use re_sdk_types::components::{Color, FillMode, Position3D, Scalar, Text, TextLogLevel, Vector3D};
+#[cfg(test)]
+pub use re_sdk_types::components::{Color, Position3D, Vector3D};
+pub use re_sdk_types::components::{FillMode, TextLogLevel};
 pub use re_sdk_types::datatypes::{Quaternion, Rgba32};

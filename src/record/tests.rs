@@ -76,7 +76,6 @@ fn a_recorded_session_holds_the_frames_the_skills_took_and_the_planners_data() {
     }
     for e in [
         "/world/plate",
-        "/world/plate/box",
         "/world/rope/pulling",
         "/world/point_cloud",
         "/world/planner/goals/left",

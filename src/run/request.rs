@@ -131,7 +131,9 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
         trace: req.trace.clone(),
         quiet: req.quiet,
     };
-    match run(&session, &assembly, &clock, &opts, recorder.as_deref_mut()) {
+    // A `&mut dyn` does not shorten its object's lifetime inside an `Option`: coerce each one.
+    let watcher = recorder.as_deref_mut().map(|w| w as &mut dyn RunWatcher);
+    match run(&session, &assembly, &clock, &opts, watcher) {
         Ok(out) => RunResult {
             outcome: if out.report.succeeded() {
                 Outcome::Success
