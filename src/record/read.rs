@@ -61,7 +61,7 @@ impl Recording {
             .filter_map(|c| c.timelines().get(&timeline))
             .flat_map(|t| t.times_raw().iter().copied());
         let (lo, hi) = times.fold((i64::MAX, i64::MIN), |(lo, hi), t| (lo.min(t), hi.max(t)));
-        (lo <= hi).then(|| (lo as f64 * 1e-9, hi as f64 * 1e-9))
+        (lo <= hi).then_some((lo as f64 * 1e-9, hi as f64 * 1e-9))
     }
 
     /// How many times `entity` was logged on the time line.
