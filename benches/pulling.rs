@@ -19,7 +19,7 @@ fn pulling_action(c: &mut Criterion) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let scenario =
         hoist::scenario::load(&root.join("scenarios/plywood.yaml"), &[]).expect("scenario");
-    let session = Session::sim(&scenario).expect("simulator");
+    let session = Session::sim(&scenario, Default::default()).expect("simulator");
     let ctx = session.context.clone();
     let cloud = ctx
         .backend

@@ -27,6 +27,7 @@ fn request(tree: &str, scenario: &Path, overrides: &[String]) -> RunRequest {
         plugins: Default::default(),
         trace: None,
         report: None,
+        record: None,
         quiet: true,
     }
 }
@@ -293,7 +294,7 @@ fn best_goals(arm: ArmId, overrides: &[String], n: usize) -> Vec<nalgebra::Point
     use hoist_skills::pulling::{LiftMemory, Weights, measure};
     use hoist_skills::score_goals::{ScoreRequest, score_pairs};
     let scenario = hoist::scenario::load(&shipped("acrylic"), overrides).expect("scenario");
-    let session = hoist::run::Session::sim(&scenario).expect("simulator");
+    let session = hoist::run::Session::sim(&scenario, Default::default()).expect("simulator");
     let ctx = &session.context;
     let cloud = ctx.backend.lock().unwrap().point_cloud().expect("a frame");
     let rope = fit_rope(

@@ -4,6 +4,7 @@ mod bt_differential;
 mod engine_cli;
 mod lift;
 mod plugins;
+mod record;
 mod run_sim;
 mod run_ur3e;
 mod scenario_runner;

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::pulling::{PlanningTimes, Quality};
 use crate::tumble::PlateModel;
+use crate::viz::Viz;
 
 /// The world knowledge and the connection the skills share. One per run.
 pub struct SkillContext {
@@ -27,6 +28,9 @@ pub struct SkillContext {
     pub seed: u64,
     /// What the skills did, for the report.
     pub log: Arc<Mutex<SkillLog>>,
+    /// Where the planners show their goals, chosen pairs and pushes ([`crate::viz`]); a no-op
+    /// unless the run is recorded.
+    pub viz: Viz,
 }
 
 /// The plate as the planner knows it, SI units.

@@ -68,6 +68,13 @@ fn record(r: &mut Running) -> Option<PullRecord> {
         });
     }
     let goal: Point3<f64> = to;
+    let quality = r.plan.pair.map(|k| pairs.pairs[k].quality);
+    r.ctx.viz.init_goal(&crate::viz::InitGoalPair {
+        arm: r.arm,
+        init: from,
+        goal,
+        q: quality.map_or(f64::NAN, |q| q.total),
+    });
     Some(PullRecord {
         arm: r.arm,
         kind: PullKind::Pull,
@@ -77,7 +84,7 @@ fn record(r: &mut Running) -> Option<PullRecord> {
         tilt_after_deg: None,
         predicted_tilt_deg: r.plan.predicted_tilt_deg,
         goal_mm: [goal.x * 1e3, goal.y * 1e3, goal.z * 1e3],
-        q: r.plan.pair.map(|k| pairs.pairs[k].quality),
+        q: quality,
         planning_s: planning,
         start_s: r.started_s,
         end_s: pull.end_s,

@@ -13,6 +13,7 @@ use crate::pulling::{
     Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, Measured, PlanningTimes, PullingError,
     ScoreSettings, Weights, initial_grasp, measure, scene, score_goals,
 };
+use crate::viz::GoalSample;
 
 /// How close to an invalidated grasp point an element counts as invalidated (m).
 const INVALID_RADIUS_M: f64 = 0.03;
@@ -108,6 +109,18 @@ impl SyncAction for ScoreGoals {
             }
             Err(e) => return Err(hoist_engine::NodeError::new(e.to_string())),
         };
+        if ctx.viz.is_attached() {
+            // The goals that were scored in full (the rest were bounded out), with their Q.
+            let goals: Vec<GoalSample> = out
+                .pairs
+                .iter()
+                .map(|p| GoalSample {
+                    point: p.goal,
+                    q: p.quality.total,
+                })
+                .collect();
+            ctx.viz.goals(arm, &goals);
+        }
         t.set_output("pairs", out)?;
         Ok(NodeStatus::Success)
     }
