@@ -13,7 +13,7 @@ plate:
   mu_table: 0.4
   mu_finger: 0.1
 
-pulley: {falls: 4, pin_mm: [580, 370, 2500], guide_mm: [250, 0, 2500], efficiency: 0.95, guide_friction: 0.1}
+pulley: {falls: 4, pin_mm: [400, 300, 2500], guide_mm: [250, 0, 2500], efficiency: 0.95, guide_friction: 0.1}
 
 planner:
   weights: [1, 1, 1]
