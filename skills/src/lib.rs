@@ -13,6 +13,7 @@ pub mod perception;
 pub mod pulling;
 pub mod register;
 pub mod tumble;
+pub mod tumbling;
 
 pub mod detect_plate;
 pub mod detect_rope;
@@ -20,7 +21,9 @@ pub mod predict_angle;
 pub mod pull;
 pub mod regrip;
 pub mod score_goals;
+pub mod return_rope;
 pub mod switch_arm;
+pub mod tumble_push;
 
 pub use register::register;
 

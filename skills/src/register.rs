@@ -15,7 +15,7 @@ use crate::switch_arm::SwitchArm;
 type RegisterSkills = fn(&mut Registry) -> Result<(), DuplicateNode>;
 
 /// Every skill group, in registration order. Adding a group is one line here.
-const SKILLS: &[RegisterSkills] = &[crate::basic::register, register_pulling];
+const SKILLS: &[RegisterSkills] = &[crate::basic::register, register_pulling, register_tumbling];
 
 /// Register every skill of this crate.
 pub fn register(registry: &mut Registry) -> Result<(), DuplicateNode> {
@@ -42,5 +42,16 @@ pub fn register_pulling(r: &mut Registry) -> Result<(), DuplicateNode> {
         .doc("Pulls the rope with an arm along a straight line to the best init-goal pair that plans (approach and hand-over first if needed; Yes²: moves the other arm away from the lifted plate); measures distance and hand force.");
     r.register_stateful("Regrip", Regrip::ports(), |_| Ok(Regrip::default()))?
         .doc("When no init-goal pair works: the arm takes hold of the rope at its initial pulling pose without pulling, the other arm keeping it too (never opens the only hand holding the loaded rope).");
+    Ok(())
+}
+
+/// The tumbling phase's skills (paper §V): TumblePush, ReturnRope.
+pub fn register_tumbling(r: &mut Registry) -> Result<(), DuplicateNode> {
+    use crate::return_rope::ReturnRope;
+    use crate::tumble_push::TumblePush;
+    r.register_stateful("TumblePush", TumblePush::ports(), |_| Ok(TumblePush::default()))?
+        .doc("Plans the optimal sliding push from the measured tilt (clarabel force problems, dynamic programming under the speed and direction constraints, lazy IK) and pushes the plate over with one arm while the other holds the rope in s_i and loosens it in s_i', taking rope in or paying it out.");
+    r.register_stateful("ReturnRope", ReturnRope::ports(), |_| Ok(ReturnRope::default()))?
+        .doc("Lowers the tumbled plate: both arms, hand over hand, move the rope along straight lines toward the guide sheave until the camera sees it flat on the table.");
     Ok(())
 }

@@ -1,0 +1,140 @@
+//! Joint paths along Cartesian TCP paths (analytic IK, nearest to the previous configuration)
+//! and timed trajectories through sampled configurations.
+
+use hoist_robot::ik::joint_distance_sq;
+use hoist_robot::ur3e::{MAX_JOINT_SPEED, within_limits};
+use hoist_robot::{ArmId, JointTrajectory, Joints, PlanningScene, Robot, TrajectoryPoint};
+use nalgebra::{Isometry3, Translation3, Vector3};
+
+/// The largest joint change (rad) allowed between two samples of a Cartesian path: more means
+/// the IK switched branch.
+pub const MAX_SAMPLE_JUMP: f64 = 0.35;
+
+/// The IK solution of `pose` for `arm` nearest to `seed`, if it is within the joint limits and
+/// no joint moves more than `max_jump` (rad).
+pub fn ik_near(
+    robot: &Robot,
+    arm: ArmId,
+    pose: &Isometry3<f64>,
+    seed: &Joints,
+    max_jump: f64,
+) -> Option<Joints> {
+    let q = robot.ik_tcp(arm, pose).nearest(seed)?;
+    let jump = q
+        .iter()
+        .zip(seed)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    (within_limits(&q, 0.0) && jump <= max_jump).then_some(q)
+}
+
+/// Every collision-free IK solution of `pose`, nearest to `seed` first.
+pub fn ik_free_sorted(
+    scene: &PlanningScene,
+    arm: ArmId,
+    pose: &Isometry3<f64>,
+    seed: &Joints,
+) -> Vec<Joints> {
+    let mut out: Vec<Joints> = scene
+        .robot()
+        .ik_tcp(arm, pose)
+        .iter()
+        .map(|s| hoist_robot::ik::wrap_near(&s.q, seed))
+        .filter(|q| within_limits(q, 0.0) && !scene.collides(arm, q))
+        .collect();
+    out.sort_by(|a, b| joint_distance_sq(a, seed).total_cmp(&joint_distance_sq(b, seed)));
+    out
+}
+
+/// The TCP moved along a straight line from `start` (orientation kept): samples every `step`
+/// m up to `length`, each collision-free in `scene` and within [`MAX_SAMPLE_JUMP`] of the one
+/// before. Returns the configurations reached (the first is `q0`) and the length covered: the
+/// path stops before the first sample that fails.
+pub fn line_path(
+    scene: &PlanningScene,
+    arm: ArmId,
+    q0: &Joints,
+    start: &Isometry3<f64>,
+    direction: &Vector3<f64>,
+    length: f64,
+    step: f64,
+) -> (Vec<Joints>, f64) {
+    let dir = direction.normalize();
+    let n = (length / step).ceil().max(1.0) as usize;
+    let mut path = vec![*q0];
+    let mut covered = 0.0;
+    for k in 1..=n {
+        let s = length * k as f64 / n as f64;
+        let pose = Translation3::from(dir * s) * start;
+        let Some(q) = ik_near(
+            scene.robot(),
+            arm,
+            &pose,
+            path.last().expect("q0"),
+            MAX_SAMPLE_JUMP,
+        ) else {
+            break;
+        };
+        if scene.collides(arm, &q) {
+            break;
+        }
+        path.push(q);
+        covered = s;
+    }
+    (path, covered)
+}
+
+/// A trajectory through `samples` (time s from 0, configuration): velocities by central
+/// differences, at rest at both ends. Fails if a joint would pass `speed_scale` of its limit.
+pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTrajectory, String> {
+    if samples.len() < 2 {
+        return Err("a trajectory needs at least two samples".into());
+    }
+    let n = samples.len();
+    let mut points = Vec::with_capacity(n);
+    for i in 0..n {
+        let (t, q) = samples[i];
+        let qd: Joints = if i == 0 || i == n - 1 {
+            [0.0; 6]
+        } else {
+            let (ta, qa) = samples[i - 1];
+            let (tb, qb) = samples[i + 1];
+            std::array::from_fn(|j| (qb[j] - qa[j]) / (tb - ta))
+        };
+        for j in 0..6 {
+            // The Hermite segment peaks at about 1.5 × its secant slope.
+            let limit = MAX_JOINT_SPEED[j] * speed_scale;
+            if qd[j].abs() > limit {
+                return Err(format!(
+                    "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
+                    j + 1,
+                    qd[j]
+                ));
+            }
+        }
+        if i > 0 && t <= samples[i - 1].0 {
+            return Err(format!("sample times must increase (at {t} s)"));
+        }
+        points.push(TrajectoryPoint { time_s: t, q, qd });
+    }
+    Ok(JointTrajectory { points })
+}
+
+/// Samples of a path at constant TCP speed: `path[k]` is `spacing` m after `path[k − 1]`;
+/// the first and last segments take twice as long (a gentle start and stop).
+pub fn at_speed(path: &[Joints], spacing: f64, speed: f64) -> Vec<(f64, Joints)> {
+    let dt = spacing / speed;
+    let mut t = 0.0;
+    let mut out = Vec::with_capacity(path.len());
+    for (k, q) in path.iter().enumerate() {
+        if k > 0 {
+            t += if k == 1 || k + 1 == path.len() {
+                2.0 * dt
+            } else {
+                dt
+            };
+        }
+        out.push((t, *q));
+    }
+    out
+}

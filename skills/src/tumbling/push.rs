@@ -1,0 +1,313 @@
+//! The pushing arm along a tumbling plan, and the holding arm's rope along the same clock.
+//!
+//! The fingertip is the closed 2F-85's pad tips. A candidate pushing point is reachable when
+//! some tool orientation within [`MAX_TILT_DEG`] of the face's inward normal puts the deepest
+//! pad-tip corner on the point (pressed [`PRESS_DEPTH`] into the face) with collision-free IK:
+//! only the pads may touch the plate. Along the chosen sequence the orientation is kept in the
+//! plate's frame and the configuration nearest to the previous instant's is taken, so the arm
+//! does not switch IK branch while it pushes.
+
+use std::collections::HashMap;
+
+use hoist_robot::ik::{joint_distance_sq, wrap_near};
+use hoist_robot::ur3e::within_limits;
+use hoist_robot::{ArmId, Body, Joints, PlanningScene, Robot};
+use nalgebra::{
+    Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector2, Vector3,
+};
+
+use super::cartesian::{MAX_SAMPLE_JUMP, ik_near};
+use crate::context::PlateKnowledge;
+use crate::tumble::{PlatePose, PushCandidate, RopeAction, TumblePlan};
+
+/// How far the pad tip is commanded into the face (m): it keeps contact in the simulator's
+/// contact model and on a real, slightly compliant plate.
+pub const PRESS_DEPTH: f64 = 0.002;
+/// In the rope-held-only instants the rope, not the push, places the plate: the fingertip trails
+/// this far (m) behind the face so that it does not fight the rope.
+pub const TRAIL: f64 = 0.003;
+/// Largest angle (deg) between the tool's approach axis and the face's inward normal.
+pub const MAX_TILT_DEG: f64 = 65.0;
+/// Sub-steps of the push trajectory per planned instant.
+pub const SUBSTEPS: usize = 10;
+
+/// The pad-tip corners of the closed gripper in the TCP frame (m).
+#[derive(Clone, Debug)]
+pub struct Fingertip {
+    corners: Vec<Vector3<f64>>,
+}
+
+impl Fingertip {
+    pub fn new(robot: &Robot, arm: ArmId) -> Fingertip {
+        let q = robot.layout().home[arm.index()];
+        let tcp = robot.tcp_pose(arm, &q);
+        let mut corners = Vec::new();
+        if let Some(hoist_robot::Primitive::Box { half_extents: h }) =
+            robot.fingertip_shape(arm).map(|s| s.primitive)
+        {
+            for pad in robot.fingertip_poses(arm, &q, 0.0) {
+                for sx in [-1.0, 1.0] {
+                    for sy in [-1.0, 1.0] {
+                        let c = pad * Point3::new(sx * h.x, sy * h.y, h.z);
+                        corners.push((tcp.inverse() * c).coords);
+                    }
+                }
+            }
+        }
+        if corners.is_empty() {
+            corners.push(Vector3::new(0.0, 0.0, 0.02));
+        }
+        Fingertip { corners }
+    }
+
+    /// The TCP pose with orientation `rot` whose deepest tip corner along `press` lies `depth`
+    /// beyond `contact`.
+    pub fn tcp_for(
+        &self,
+        rot: &UnitQuaternion<f64>,
+        contact: &Point3<f64>,
+        press: &Vector3<f64>,
+        depth: f64,
+    ) -> Isometry3<f64> {
+        let deepest = self
+            .corners
+            .iter()
+            .map(|c| rot * c)
+            .max_by(|a, b| a.dot(press).total_cmp(&b.dot(press)))
+            .expect("corners");
+        let origin = contact + press * depth - deepest;
+        Isometry3::from_parts(Translation3::from(origin.coords), *rot)
+    }
+}
+
+/// Tool orientations to try for a press direction: the approach along it, then tilted about the
+/// pivot-edge axis and the face tangent up to [`MAX_TILT_DEG`], each with 12 rolls.
+pub fn orientations(press: &Vector3<f64>, edge: &Vector3<f64>) -> Vec<UnitQuaternion<f64>> {
+    let mut out = Vec::new();
+    let tangent = press.cross(edge).normalize();
+    for tilt in [0.0f64, 20.0, 35.0, 50.0, MAX_TILT_DEG] {
+        let axes: &[Vector3<f64>] = if tilt == 0.0 {
+            &[Vector3::x()]
+        } else {
+            &[*edge, -edge, tangent, -tangent]
+        };
+        for axis in axes {
+            let z = Rotation3::from_axis_angle(&Unit::new_normalize(*axis), tilt.to_radians()) * press;
+            let x0 = z
+                .cross(edge)
+                .try_normalize(1e-6)
+                .unwrap_or_else(|| z.cross(&Vector3::z()).normalize());
+            for k in 0..12 {
+                let roll = Rotation3::from_axis_angle(&Unit::new_normalize(z), k as f64 * 30f64.to_radians());
+                let x = roll * x0;
+                let y = z.cross(&x);
+                out.push(UnitQuaternion::from_rotation_matrix(
+                    &Rotation3::from_basis_unchecked(&[x, y, z]),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// Only the pads touch the plate (and nothing else is touched).
+fn pads_only(scene: &PlanningScene, arm: ArmId, q: &Joints) -> bool {
+    scene
+        .collisions(arm, q)
+        .iter()
+        .all(|c| matches!(c.other, Body::Plate) && c.link.to_string().contains("pad"))
+}
+
+/// One reachable pushing configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct PushPose {
+    pub q: Joints,
+    /// Tool orientation in the plate's body frame.
+    pub in_plate: UnitQuaternion<f64>,
+}
+
+/// The pushing arm's kinematic check, for [`crate::tumble::TumblePlanner::plan_checked`].
+pub struct PushReach {
+    pub arm: ArmId,
+    scene: PlanningScene,
+    plate: PlateKnowledge,
+    tip: Fingertip,
+    seed: Joints,
+    /// Configurations found per (step, candidate).
+    pub found: HashMap<(usize, usize), Vec<PushPose>>,
+}
+
+impl PushReach {
+    /// `scene` has the other arm where it is; the pushing arm's gripper is set closed.
+    pub fn new(mut scene: PlanningScene, arm: ArmId, plate: PlateKnowledge, seed: Joints) -> Self {
+        scene.set_gripper_width(arm, 0.0);
+        let tip = Fingertip::new(scene.robot(), arm);
+        PushReach {
+            arm,
+            scene,
+            plate,
+            tip,
+            seed,
+            found: HashMap::new(),
+        }
+    }
+
+    fn set_plate(&mut self, tilt: f64) {
+        self.scene.set_plate(Some(self.plate.box_at(tilt)));
+    }
+
+    /// Whether `c` can be pushed; keeps every configuration found.
+    pub fn check(&mut self, c: &PushCandidate) -> bool {
+        self.set_plate(c.tilt);
+        let edge = c.plate_pose.rotation * Vector3::z();
+        let mut poses = Vec::new();
+        for rot in orientations(&c.press_direction, &edge) {
+            let tcp = self.tip.tcp_for(&rot, &c.point, &c.press_direction, PRESS_DEPTH);
+            for s in self.scene.robot().ik_tcp(self.arm, &tcp).iter() {
+                let q = wrap_near(&s.q, &self.seed);
+                if within_limits(&q, 0.0) && pads_only(&self.scene, self.arm, &q) {
+                    poses.push(PushPose {
+                        q,
+                        in_plate: c.plate_pose.rotation.inverse() * rot,
+                    });
+                }
+            }
+            if poses.len() >= 24 {
+                break;
+            }
+        }
+        let ok = !poses.is_empty();
+        self.found.insert((c.step, c.candidate), poses);
+        ok
+    }
+
+    /// The push as configurations at every sub-step, continuous in joint space: per instant the
+    /// reachable configuration nearest to the previous one (the first nearest to `seed`), and in
+    /// between the tool kept in the plate's frame while tilt and face point are interpolated.
+    /// Returns `(time s, q)` from the first instant, `dt` apart per instant.
+    pub fn push_samples(&mut self, plan: &TumblePlan) -> Result<Vec<(f64, Joints)>, String> {
+        let mut keys: Vec<PushPose> = Vec::with_capacity(plan.instants.len());
+        let mut prev = self.seed;
+        for p in &plan.instants {
+            let poses = self
+                .found
+                .get(&(p.step, p.candidate))
+                .ok_or_else(|| format!("instant {} was not checked", p.step))?;
+            let best = poses
+                .iter()
+                .min_by(|a, b| {
+                    joint_distance_sq(&a.q, &prev).total_cmp(&joint_distance_sq(&b.q, &prev))
+                })
+                .ok_or_else(|| format!("no configuration for instant {}", p.step))?;
+            let q = wrap_near(&best.q, &prev);
+            keys.push(PushPose { q, in_plate: best.in_plate });
+            prev = q;
+        }
+        let dt = plan.settings.dt;
+        let mut out = vec![(0.0, keys[0].q)];
+        for i in 1..plan.instants.len() {
+            let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
+            for k in 1..=SUBSTEPS {
+                let s = k as f64 / SUBSTEPS as f64;
+                let t = (i as f64 - 1.0 + s) * dt;
+                let last = out.last().expect("first sample").1;
+                if k == SUBSTEPS {
+                    out.push((t, wrap_near(&keys[i].q, &last)));
+                    continue;
+                }
+                let tilt = a.tilt + s * (b.tilt - a.tilt);
+                let u = a.face_u + s * (b.face_u - a.face_u);
+                let pose = PlatePose::new(&plan.plate, tilt);
+                let plate_pose = plan.site.plate_pose(&pose);
+                let press = plan.site.dir_to_world(&pose.face_normal_in());
+                let contact = plan.site.to_world(&pose.to_plane(&Vector2::new(u, 0.0)));
+                let in_plate = keys[i - 1].in_plate.slerp(&keys[i].in_plate, s);
+                let rot = plate_pose.rotation * in_plate;
+                let depth = if b.rope == RopeAction::HoldOnly {
+                    -TRAIL
+                } else {
+                    PRESS_DEPTH
+                };
+                let tcp = self.tip.tcp_for(&rot, &contact, &press, depth);
+                let q = ik_near(self.scene.robot(), self.arm, &tcp, &last, MAX_SAMPLE_JUMP)
+                    .unwrap_or_else(|| {
+                        // Fall back to the joint-space blend of the two instants.
+                        std::array::from_fn(|j| {
+                            keys[i - 1].q[j] + s * (wrap_near(&keys[i].q, &keys[i - 1].q)[j] - keys[i - 1].q[j])
+                        })
+                    });
+                out.push((t, q));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The TCP pose of the first instant's configuration.
+    pub fn tcp(&self, q: &Joints) -> Isometry3<f64> {
+        self.scene.robot().tcp_pose(self.arm, q)
+    }
+}
+
+/// The holding arm's rope along the push: at each instant t_i the rope is just taut with the
+/// plate at the instant's tilt (s_i); in a hold-then-loosen instant it is given `slack` m of rope
+/// by 35 % of the step (s_i′) and taken back by the next instant (hld). Returns (time s, rope
+/// taken in since the start, m; negative means paid out).
+pub fn rope_profile(plan: &TumblePlan, falls: f64, slack: f64) -> Vec<(f64, f64)> {
+    let d0 = plan.instants[0].hook_to_pin;
+    let taken = |d: f64| falls * (d0 - d);
+    let dt = plan.settings.dt;
+    let mut out = vec![(0.0, 0.0)];
+    for i in 1..plan.instants.len() {
+        let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
+        let (sa, sb) = (taken(a.hook_to_pin), taken(b.hook_to_pin));
+        let t0 = (i - 1) as f64 * dt;
+        if a.rope == RopeAction::HoldThenLoosen {
+            out.push((t0 + 0.35 * dt, sa + 0.35 * (sb - sa) - slack));
+        }
+        out.push((t0 + dt, sb));
+    }
+    out
+}
+
+/// The rope profile sampled every `period` s (linear between its points).
+pub fn resample(profile: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
+    let end = profile.last().map_or(0.0, |p| p.0);
+    let n = (end / period).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|k| {
+            let t = (k as f64 * period).min(end);
+            let i = profile.partition_point(|p| p.0 <= t).clamp(1, profile.len() - 1);
+            let (a, b) = (profile[i - 1], profile[i]);
+            let s = if b.0 > a.0 { (t - a.0) / (b.0 - a.0) } else { 1.0 };
+            (t, a.1 + s.clamp(0.0, 1.0) * (b.1 - a.1))
+        })
+        .collect()
+}
+
+/// The holding arm's configurations along `profile`: its TCP moved along the rope's line away
+/// from the guide sheave by the rope taken in (toward it when paying out), orientation kept.
+pub fn holder_samples(
+    robot: &Robot,
+    arm: ArmId,
+    q0: &Joints,
+    guide: &Point3<f64>,
+    profile: &[(f64, f64)],
+) -> Result<Vec<(f64, Joints)>, String> {
+    let start = robot.tcp_pose(arm, q0);
+    let away = (Point3::from(start.translation.vector) - guide).normalize();
+    let mut out = Vec::with_capacity(profile.len());
+    let mut prev = *q0;
+    for &(t, s) in profile {
+        let pose = Translation3::from(away * s) * start;
+        let q = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP).ok_or_else(|| {
+            format!(
+                "the {arm} arm cannot move the rope {:.0} mm {} the guide sheave from its grasp",
+                s.abs() * 1e3,
+                if s >= 0.0 { "away from" } else { "toward" }
+            )
+        })?;
+        out.push((t, q));
+        prev = q;
+    }
+    Ok(out)
+}

@@ -1,0 +1,247 @@
+//! Hand over hand: one arm holds the loaded rope while the other takes it over, then moves it
+//! along the straight line toward the guide sheave (paying rope out: the plate goes down) or
+//! away from it (taking rope in). Each round is planned from the measured state and carried out
+//! as [`Step`]s by the pulling executor, which keeps SPEC §4's invariant: the holder lets go only
+//! once the taker holds.
+
+use hoist_robot::ik::wrap_near;
+use hoist_robot::{ArmId, Joints, PlanningScene, RrtConfig, rrt_connect, time_parameterize};
+use nalgebra::{Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use super::cartesian::{at_speed, ik_free_sorted, line_path, timed};
+use crate::pulling::Step;
+
+/// The gripper's opening while it approaches the rope (m).
+pub const OPEN_WIDTH: f64 = 0.085;
+
+/// Settings of the rounds.
+#[derive(Clone, Copy, Debug)]
+pub struct HandSettings {
+    /// Hand speed along the rope (m/s).
+    pub stroke_speed: f64,
+    /// Longest stroke (m).
+    pub max_stroke: f64,
+    /// Shortest stroke worth a round (m).
+    pub min_stroke: f64,
+    /// The approach: this far back from the grasp along the approach axis (m).
+    pub approach: f64,
+    /// Joint speed scale of transfer motions.
+    pub speed_scale: f64,
+    /// RRT-Connect seed.
+    pub seed: u64,
+}
+
+impl Default for HandSettings {
+    fn default() -> Self {
+        HandSettings {
+            stroke_speed: 0.06,
+            max_stroke: 0.40,
+            min_stroke: 0.05,
+            approach: 0.08,
+            speed_scale: 0.5,
+            seed: 1,
+        }
+    }
+}
+
+/// Grasp poses on a rope running along `axis` through `point`: the approach perpendicular to the
+/// rope from 16 directions, the rope across the pads (along the tool's y), both ways round.
+pub fn rope_grasps(point: &Point3<f64>, axis: &Vector3<f64>) -> Vec<Isometry3<f64>> {
+    let y0 = axis.normalize();
+    let side = if y0.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let z0 = y0.cross(&side).normalize();
+    let mut out = Vec::new();
+    for k in 0..16 {
+        let z = Rotation3::from_axis_angle(&Unit::new_normalize(y0), k as f64 * 22.5f64.to_radians()) * z0;
+        for y in [y0, -y0] {
+            let x = y.cross(&z);
+            out.push(Isometry3::from_parts(
+                Translation3::from(point.coords),
+                UnitQuaternion::from_rotation_matrix(&Rotation3::from_basis_unchecked(&[x, y, z])),
+            ));
+        }
+    }
+    out
+}
+
+/// A planned take-over: the taker's approach, grasp, the holder's release and back-off.
+pub struct TakeOver {
+    pub steps: Vec<Step>,
+    /// The taker's configuration on the rope.
+    pub grasp_q: Joints,
+    /// Where the former holder ends.
+    pub holder_q: Joints,
+    /// The taker's grasp centre (m).
+    pub grasp_point: Point3<f64>,
+}
+
+/// Plan `taker` taking the rope over from `holder` at `point` (rope along `axis` there): RRT to
+/// the pre-grasp pose, straight onto the rope, close, then the holder opens and backs off along
+/// its approach axis. `scene` has both arms where they are and the plate.
+pub fn take_over(
+    scene: &PlanningScene,
+    taker: ArmId,
+    point: &Point3<f64>,
+    axis: &Vector3<f64>,
+    s: &HandSettings,
+) -> Result<TakeOver, String> {
+    let holder = taker.other();
+    let robot = scene.robot().clone();
+    let q_taker = *scene.joints(taker);
+    let q_holder = *scene.joints(holder);
+    let mut open_scene = scene.clone();
+    open_scene.set_gripper_width(taker, OPEN_WIDTH);
+    let mut tried = 0;
+    for grasp in rope_grasps(point, axis) {
+        let back = grasp * Translation3::new(0.0, 0.0, -s.approach);
+        for q_pre in ik_free_sorted(&open_scene, taker, &back, &q_taker) {
+            tried += 1;
+            if tried > 40 {
+                return Err(format!(
+                    "the {taker} arm: no approach onto the rope at ({:.0}, {:.0}, {:.0}) mm plans \
+                     (40 tried)",
+                    point.x * 1e3,
+                    point.y * 1e3,
+                    point.z * 1e3
+                ));
+            }
+            // Straight onto the rope.
+            let (line, covered) = line_path(
+                &open_scene,
+                taker,
+                &q_pre,
+                &back,
+                &(grasp.rotation * Vector3::z()),
+                s.approach,
+                0.01,
+            );
+            if covered < s.approach - 1e-6 {
+                continue;
+            }
+            let q_grasp = *line.last().expect("q_pre");
+            // The holder's back-off, with the taker on the rope.
+            let mut held = open_scene.clone();
+            held.set_joints(taker, q_grasp);
+            held.set_gripper_width(holder, OPEN_WIDTH);
+            let h_pose = robot.tcp_pose(holder, &q_holder);
+            let (off, off_len) = line_path(
+                &held,
+                holder,
+                &q_holder,
+                &h_pose,
+                &(h_pose.rotation * -Vector3::z()),
+                0.10,
+                0.01,
+            );
+            if off_len < 0.05 {
+                continue;
+            }
+            let config = RrtConfig {
+                seed: s.seed,
+                time_limit_s: Some(0.5),
+                ..RrtConfig::default()
+            };
+            let Ok(path) = rrt_connect(&open_scene, taker, &q_taker, &q_pre, &config) else {
+                continue;
+            };
+            let Ok(transfer) = time_parameterize(&path, s.speed_scale) else {
+                continue;
+            };
+            let Ok(onto) = timed(&at_speed(&line, 0.01, 0.05), 1.0) else {
+                continue;
+            };
+            let Ok(away) = timed(&at_speed(&off, 0.01, 0.08), 1.0) else {
+                continue;
+            };
+            let holder_q = *off.last().expect("q_holder");
+            let mut steps = Vec::new();
+            if scene.gripper_width(taker) < OPEN_WIDTH - 0.005 {
+                steps.push(Step::Open(taker));
+            }
+            steps.extend([
+                Step::Move {
+                    arm: taker,
+                    what: "approach to the rope",
+                    trajectory: transfer,
+                    pull: false,
+                },
+                Step::Move {
+                    arm: taker,
+                    what: "move onto the rope",
+                    trajectory: onto,
+                    pull: false,
+                },
+                Step::Close(taker),
+                Step::Settle(0.2),
+                Step::VerifyHold(taker, "after closing on the rope"),
+                Step::Release {
+                    arm: holder,
+                    keeper: taker,
+                },
+                Step::Move {
+                    arm: holder,
+                    what: "back-off from the rope",
+                    trajectory: away,
+                    pull: false,
+                },
+            ]);
+            return Ok(TakeOver {
+                steps,
+                grasp_q: q_grasp,
+                holder_q,
+                grasp_point: *point,
+            });
+        }
+    }
+    Err(format!(
+        "the {taker} arm: no collision-free grasp of the rope at ({:.0}, {:.0}, {:.0}) mm",
+        point.x * 1e3,
+        point.y * 1e3,
+        point.z * 1e3
+    ))
+}
+
+/// A stroke of the holding arm along the rope's line: toward the guide sheave (`feed`, paying
+/// rope out) or away from it, as far as it goes up to `s.max_stroke`.
+pub struct Stroke {
+    pub step: Step,
+    pub length: f64,
+    pub end_q: Joints,
+}
+
+pub fn stroke(
+    scene: &PlanningScene,
+    arm: ArmId,
+    guide: &Point3<f64>,
+    feed: bool,
+    s: &HandSettings,
+) -> Result<Stroke, String> {
+    let q0 = *scene.joints(arm);
+    let pose = scene.robot().tcp_pose(arm, &q0);
+    let hand = Point3::from(pose.translation.vector);
+    let toward = (guide - hand).normalize();
+    let dir = if feed { toward } else { -toward };
+    let (path, length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    if length < s.min_stroke {
+        return Err(format!(
+            "the {arm} arm can move the rope only {:.0} mm {} the guide sheave from its grasp",
+            length * 1e3,
+            if feed { "toward" } else { "away from" }
+        ));
+    }
+    let trajectory = timed(&at_speed(&path, 0.01, s.stroke_speed), 1.0)?;
+    Ok(Stroke {
+        step: Step::Move {
+            arm,
+            what: if feed {
+                "rope return stroke"
+            } else {
+                "rope take-in stroke"
+            },
+            trajectory,
+            pull: !feed,
+        },
+        length,
+        end_q: wrap_near(path.last().expect("q0"), &q0),
+    })
+}
