@@ -181,6 +181,29 @@ fn finish_files(req: &RunRequest, result: &mut RunResult) {
     {
         push_message(result, format!("cannot write {}: {e}", p.display()));
     }
+    let plan = result
+        .report
+        .tumble
+        .as_mut()
+        .and_then(|t| t.extra.remove("plan"));
+    if let (Some(p), Some(plan)) = (&req.report, plan) {
+        // The tumbling trajectory's plot next to the report (the plan itself stays out of it).
+        let svg = p.with_extension("tumble.svg");
+        let written = serde_json::from_value::<hoist_skills::tumble::TumblePlan>(plan)
+            .map_err(|e| e.to_string())
+            .and_then(|plan| {
+                crate::plots::write_tumble_svg(&plan, &svg).map_err(|e| e.to_string())
+            });
+        match written {
+            Ok(()) => {
+                if let Some(t) = result.report.tumble.as_mut() {
+                    t.extra
+                        .insert("plot".into(), svg.display().to_string().into());
+                }
+            }
+            Err(e) => push_message(result, format!("cannot write {}: {e}", svg.display())),
+        }
+    }
     if let Some(p) = &req.report
         && let Err(e) = result.report.write(p)
     {
