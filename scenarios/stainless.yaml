@@ -13,7 +13,7 @@ plate:
   mu_table: 0.4
   mu_finger: 0.1
 
-pulley: {falls: 4, pin_mm: [400, 300, 2500], guide_mm: [250, 0, 2500], efficiency: 0.95, guide_friction: 0.1}
+pulley: {falls: 4, pin_mm: [580, 300, 2500], guide_mm: [250, 0, 2500], efficiency: 0.95, guide_friction: 0.1}
 
 planner:
   weights: [1, 1, 1]
@@ -26,3 +26,11 @@ planner:
   seed: 1
 
 camera: {noise_mm: 2.0, dropout: 0.01}
+
+# `hoist test scenarios/`: the whole flip in the simulator (SPEC §7 report fields).
+expect:
+  status: success
+  flipped: true
+  summary.rope_drops: 0
+  summary.max_hand_force_n: {max: 30}
+  tumble.measured_max_push_force_n: {max: 30}

@@ -99,10 +99,10 @@ impl Default for Layout {
             arm_base: [base(0.2585, -135.0), base(-0.2585, 135.0)],
             table: TableLayout::default(),
             guide_sheave: Point3::new(0.25, 0.0, 2.5),
-            // SPEC §3 has (0.58, 0.37, 2.5); moved so the left arm reaches the pushing face of every
-            // shipped plate and the rope holds the plywood back past its balance over the pivot
-            // edge (see notes/layout.md in the project notes and the README's tumbling section).
-            pulley_pin: Point3::new(0.40, 0.30, 2.5),
+            // SPEC §3 has y = 0.37: 0.30 puts the pin behind the plywood's pivot edge, so the rope
+            // holds it back past its balance over that edge while it is pushed over (README,
+            // "Tumbling"); x stays clear of the pulling rope's side of the table.
+            pulley_pin: Point3::new(0.58, 0.30, 2.5),
             falls: 4,
             camera: CameraLayout::default(),
             home: [HOME_LEFT, mirror(&HOME_LEFT)],

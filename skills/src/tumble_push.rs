@@ -21,6 +21,8 @@ use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, take_over};
 
 /// Rope given in each loosened state s_i′ (m of pulling rope).
 const LOOSEN_M: f64 = 0.015;
+/// Pushing points tried, from the tumbling plane toward the robot along the pivot edge (m).
+const PUSH_OFFSETS: [f64; 3] = [0.0, 0.06, 0.10];
 /// Most hand-overs before the push.
 const MAX_HAND_OVERS: usize = 3;
 /// The fingertip starts this far back from the first pushing point (m).
@@ -173,15 +175,31 @@ impl Run {
         let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)
             .map_err(|e| e.to_string())?;
         let mut planner = TumblePlanner::new(self.settings.clone()).map_err(|e| e.to_string())?;
-        let mut reach = PushReach::new(
-            sc.clone(),
-            self.pusher,
-            k.clone(),
-            m.q[self.pusher.index()],
-        );
-        let plan = planner
-            .plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c))
-            .map_err(|e| format!("tumbling plan: {e}"))?;
+        // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
+        let mut attempt = None;
+        let clock = std::time::Instant::now();
+        for along in PUSH_OFFSETS {
+            let mut reach =
+                PushReach::new(sc.clone(), self.pusher, k.clone(), m.q[self.pusher.index()]);
+            reach.along = along;
+            let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
+            match result {
+                Ok(plan) => {
+                    attempt = Some(Ok((plan, reach)));
+                    break;
+                }
+                Err(e) => {
+                    let kinematic = matches!(e, crate::tumble::TumbleError::NoSequence { .. });
+                    attempt = Some(Err(format!("tumbling plan: {e}")));
+                    if !kinematic {
+                        break;
+                    }
+                }
+            }
+        }
+        let (mut plan, mut reach) = attempt.expect("at least one offset")?;
+        // Every attempt counts: force problems, sequences and the lazy kinematic checks.
+        plan.planning_s = clock.elapsed().as_secs_f64();
         let push = reach.push_samples(&plan)?;
         let falls = f64::from(ctx.robot.layout().falls);
         let profile = resample(&rope_profile(&plan, falls, LOOSEN_M), 0.1);

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use hoist_robot::ik::{joint_distance_sq, wrap_near};
 use hoist_robot::ur3e::within_limits;
-use hoist_robot::{ArmId, Body, Joints, PlanningScene, Robot};
+use hoist_robot::{ArmId, Joints, PlanningScene, Robot};
 use nalgebra::{
     Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector2, Vector3,
 };
@@ -26,6 +26,8 @@ pub const PRESS_DEPTH: f64 = 0.002;
 /// In the rope-held-only instants the rope, not the push, places the plate: the fingertip trails
 /// this far (m) behind the face so that it does not fight the rope.
 pub const TRAIL: f64 = 0.003;
+/// The reach check keeps the tip this far (m) short of the face.
+const CHECK_GAP: f64 = 0.001;
 /// Largest angle (deg) between the tool's approach axis and the face's inward normal.
 pub const MAX_TILT_DEG: f64 = 65.0;
 /// Sub-steps of the push trajectory per planned instant.
@@ -110,14 +112,6 @@ pub fn orientations(press: &Vector3<f64>, edge: &Vector3<f64>) -> Vec<UnitQuater
     out
 }
 
-/// Only the pads touch the plate (and nothing else is touched).
-fn pads_only(scene: &PlanningScene, arm: ArmId, q: &Joints) -> bool {
-    scene
-        .collisions(arm, q)
-        .iter()
-        .all(|c| matches!(c.other, Body::Plate) && c.link.to_string().contains("pad"))
-}
-
 /// One reachable pushing configuration.
 #[derive(Clone, Copy, Debug)]
 pub struct PushPose {
@@ -133,6 +127,9 @@ pub struct PushReach {
     plate: PlateKnowledge,
     tip: Fingertip,
     seed: Joints,
+    /// The pushing points are this far (m) from the tumbling plane along the pivot edge, toward
+    /// the robot: the plane through the plate's middle may be out of the arm's reach.
+    pub along: f64,
     /// Configurations found per (step, candidate).
     pub found: HashMap<(usize, usize), Vec<PushPose>>,
 }
@@ -148,6 +145,7 @@ impl PushReach {
             plate,
             tip,
             seed,
+            along: 0.0,
             found: HashMap::new(),
         }
     }
@@ -156,23 +154,32 @@ impl PushReach {
         self.scene.set_plate(Some(self.plate.box_at(tilt)));
     }
 
+    /// The offset from the tumbling plane along the pivot edge `edge`, toward the robot (−x).
+    fn offset(&self, edge: &Vector3<f64>) -> Vector3<f64> {
+        let e = if edge.x > 0.0 { -edge } else { *edge };
+        e * self.along
+    }
+
     /// Whether `c` can be pushed; keeps every configuration found.
     pub fn check(&mut self, c: &PushCandidate) -> bool {
         self.set_plate(c.tilt);
         let edge = c.plate_pose.rotation * Vector3::z();
+        let point = c.point + self.offset(&edge);
         let mut poses = Vec::new();
         for rot in orientations(&c.press_direction, &edge) {
-            let tcp = self.tip.tcp_for(&rot, &c.point, &c.press_direction, PRESS_DEPTH);
+            // Checked with the tip just short of the face, so that any contact is a collision
+            // (one boolean query); the push itself presses PRESS_DEPTH in, pads only.
+            let tcp = self.tip.tcp_for(&rot, &point, &c.press_direction, -CHECK_GAP);
             for s in self.scene.robot().ik_tcp(self.arm, &tcp).iter() {
                 let q = wrap_near(&s.q, &self.seed);
-                if within_limits(&q, 0.0) && pads_only(&self.scene, self.arm, &q) {
+                if within_limits(&q, 0.0) && !self.scene.collides(self.arm, &q) {
                     poses.push(PushPose {
                         q,
                         in_plate: c.plate_pose.rotation.inverse() * rot,
                     });
                 }
             }
-            if poses.len() >= 24 {
+            if poses.len() >= 8 {
                 break;
             }
         }
@@ -204,38 +211,44 @@ impl PushReach {
             prev = q;
         }
         let dt = plan.settings.dt;
-        let mut out = vec![(0.0, keys[0].q)];
+        // A configuration with the tool at `in_plate` on the face point `u` at `tilt`, nearest
+        // to `seed` (the seed itself if the IK jumps).
+        let at = |tilt: f64, u: f64, in_plate: &UnitQuaternion<f64>, depth: f64, seed: &Joints| {
+            let pose = PlatePose::new(&plan.plate, tilt);
+            let plate_pose = plan.site.plate_pose(&pose);
+            let press = plan.site.dir_to_world(&pose.face_normal_in());
+            let edge = plate_pose.rotation * Vector3::z();
+            let contact =
+                plan.site.to_world(&pose.to_plane(&Vector2::new(u, 0.0))) + self.offset(&edge);
+            let rot = plate_pose.rotation * in_plate;
+            let tcp = self.tip.tcp_for(&rot, &contact, &press, depth);
+            ik_near(self.scene.robot(), self.arm, &tcp, seed, MAX_SAMPLE_JUMP)
+        };
+        let depth = |rope: RopeAction| {
+            if rope == RopeAction::HoldOnly {
+                -TRAIL
+            } else {
+                PRESS_DEPTH
+            }
+        };
+        let p0 = &plan.instants[0];
+        let q0 = at(p0.tilt, p0.face_u, &keys[0].in_plate, depth(p0.rope), &keys[0].q)
+            .unwrap_or(keys[0].q);
+        let mut out = vec![(0.0, q0)];
         for i in 1..plan.instants.len() {
             let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
             for k in 1..=SUBSTEPS {
                 let s = k as f64 / SUBSTEPS as f64;
                 let t = (i as f64 - 1.0 + s) * dt;
                 let last = out.last().expect("first sample").1;
-                if k == SUBSTEPS {
-                    out.push((t, wrap_near(&keys[i].q, &last)));
-                    continue;
-                }
                 let tilt = a.tilt + s * (b.tilt - a.tilt);
                 let u = a.face_u + s * (b.face_u - a.face_u);
-                let pose = PlatePose::new(&plan.plate, tilt);
-                let plate_pose = plan.site.plate_pose(&pose);
-                let press = plan.site.dir_to_world(&pose.face_normal_in());
-                let contact = plan.site.to_world(&pose.to_plane(&Vector2::new(u, 0.0)));
                 let in_plate = keys[i - 1].in_plate.slerp(&keys[i].in_plate, s);
-                let rot = plate_pose.rotation * in_plate;
-                let depth = if b.rope == RopeAction::HoldOnly {
-                    -TRAIL
-                } else {
-                    PRESS_DEPTH
-                };
-                let tcp = self.tip.tcp_for(&rot, &contact, &press, depth);
-                let q = ik_near(self.scene.robot(), self.arm, &tcp, &last, MAX_SAMPLE_JUMP)
-                    .unwrap_or_else(|| {
-                        // Fall back to the joint-space blend of the two instants.
-                        std::array::from_fn(|j| {
-                            keys[i - 1].q[j] + s * (wrap_near(&keys[i].q, &keys[i - 1].q)[j] - keys[i - 1].q[j])
-                        })
-                    });
+                let q = at(tilt, u, &in_plate, depth(b.rope), &last).unwrap_or_else(|| {
+                    // Fall back to the joint-space blend of the two instants.
+                    let qb = wrap_near(&keys[i].q, &keys[i - 1].q);
+                    std::array::from_fn(|j| keys[i - 1].q[j] + s * (qb[j] - keys[i - 1].q[j]))
+                });
                 out.push((t, q));
             }
         }
