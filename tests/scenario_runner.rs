@@ -44,10 +44,17 @@ fn a_failing_test_names_every_missed_expectation() {
 
 #[test]
 fn bad_input_exits_2() {
-    // A scenario that is no test, named explicitly.
-    let (code, _, err) = hoist(&["test", "scenarios/plywood.yaml"]);
+    // A scenario that is no test (no `expect:`), named explicitly.
+    let plain = tempfile::tempdir().expect("tmp");
+    let world = plain.path().join("world.yaml");
+    std::fs::write(
+        &world,
+        "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4, mu_table: 0.6, mu_finger: 0.3}\n",
+    )
+    .expect("write");
+    let (code, _, err) = hoist(&["test", &world.to_string_lossy()]);
     assert_eq!(code, 2);
-    assert!(err.contains("scenarios/plywood.yaml: not a test"), "{err}");
+    assert!(err.contains("world.yaml: not a test"), "{err}");
     let (code, _, err) = hoist(&["test", "no/such/folder"]);
     assert_eq!(code, 2);
     assert!(

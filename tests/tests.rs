@@ -2,12 +2,13 @@
 
 mod bt_differential;
 mod engine_cli;
+mod lift_scratch;
+mod lift_support;
 mod plugins;
 mod run_sim;
 mod run_ur3e;
 mod scenario_runner;
 mod support;
 mod tree_files;
+mod tumble_dev;
 mod validation;
-mod lift_scratch;
-mod lift_support;

@@ -25,8 +25,8 @@ const LOOSEN_M: f64 = 0.015;
 const PUSH_OFFSETS: [f64; 3] = [0.0, 0.06, 0.10];
 /// Most hand-overs before the push.
 const MAX_HAND_OVERS: usize = 3;
-/// The fingertip starts this far back from the first pushing point (m).
-const PRE_PUSH_M: f64 = 0.06;
+/// The fingertip starts this far back from the first pushing point (m), the first that plans.
+const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
 
 /// TumblePush: pushes the plate over from its measured tilt `tilt_deg`. The optimal sliding push
 /// (force problems per instant with clarabel, the sequence by dynamic programming under the
@@ -77,7 +77,13 @@ struct Run {
     ready: Option<(TumblePlan, JointTrajectory, JointTrajectory, f64)>,
     record: Option<TumbleRecord>,
     seed: u64,
+    /// Recent fingertip and rope-hand force readings (N), for the 0.1 s means the limits apply to.
+    recent: std::collections::VecDeque<(f64, f64, f64)>,
 }
+
+/// The force limits apply to the mean over this window (s), as a wrist F/T sensor's filter: a
+/// single contact impulse of the simulated rigid fingertip is not a sustained force.
+const FORCE_WINDOW_S: f64 = 0.1;
 
 impl TumblePush {
     pub fn ports() -> Vec<PortDef> {
@@ -116,7 +122,10 @@ fn lock(ctx: &SkillContext) -> std::sync::MutexGuard<'_, dyn Backend + 'static> 
 impl Run {
     /// The holder is whichever arm holds the rope; if both do, the arm that does not push.
     fn holder_now(&self, m: &Measured) -> Result<ArmId, String> {
-        match (m.holds[self.pusher.index()], m.holds[self.pusher.other().index()]) {
+        match (
+            m.holds[self.pusher.index()],
+            m.holds[self.pusher.other().index()],
+        ) {
             (_, true) => Ok(self.pusher.other()),
             (true, false) => Ok(self.pusher),
             (false, false) => Err("no gripper holds the rope".into()),
@@ -183,24 +192,26 @@ impl Run {
                 PushReach::new(sc.clone(), self.pusher, k.clone(), m.q[self.pusher.index()]);
             reach.along = along;
             let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
-            match result {
-                Ok(plan) => {
-                    attempt = Some(Ok((plan, reach)));
-                    break;
-                }
-                Err(e) => {
+            match result.map_err(|e| (e.to_string(), e)) {
+                Ok(plan) => match reach.push_samples(&plan) {
+                    Ok(push) => {
+                        attempt = Some(Ok((plan, push)));
+                        break;
+                    }
+                    Err(e) => attempt = Some(Err(e)),
+                },
+                Err((text, e)) => {
                     let kinematic = matches!(e, crate::tumble::TumbleError::NoSequence { .. });
-                    attempt = Some(Err(format!("tumbling plan: {e}")));
+                    attempt = Some(Err(format!("tumbling plan: {text}")));
                     if !kinematic {
                         break;
                     }
                 }
             }
         }
-        let (mut plan, mut reach) = attempt.expect("at least one offset")?;
+        let (mut plan, push) = attempt.expect("at least one offset")?;
         // Every attempt counts: force problems, sequences and the lazy kinematic checks.
         plan.planning_s = clock.elapsed().as_secs_f64();
-        let push = reach.push_samples(&plan)?;
         let falls = f64::from(ctx.robot.layout().falls);
         let profile = resample(&rope_profile(&plan, falls, LOOSEN_M), 0.1);
         let taken = profile.iter().map(|p| p.1).fold(0.0, f64::max);
@@ -219,31 +230,47 @@ impl Run {
         let first = push[0].1;
         let tcp = ctx.robot.tcp_pose(self.pusher, &first);
         let press = plan.instants[0].press_direction;
-        let pre_pose = Translation3::from(-press * PRE_PUSH_M) * tcp;
         let mut closed = sc.clone();
         closed.set_gripper_width(self.pusher, 0.0);
-        let pre = ik_free_sorted(&closed, self.pusher, &pre_pose, &first)
-            .into_iter()
-            .next()
-            .ok_or_else(|| format!("the {} arm cannot reach the pose behind the first pushing point", self.pusher))?;
-        let (onto, covered) = line_path(&closed, self.pusher, &pre, &pre_pose, &press, PRE_PUSH_M - 0.004, 0.01);
-        if covered < PRE_PUSH_M - 0.0041 {
-            return Err(format!(
-                "the {} arm cannot move straight onto the first pushing point",
-                self.pusher
-            ));
+        // Behind the first point along the tool's axis or the face normal, as far as it goes.
+        let tool_z = tcp.rotation * Vector3::z();
+        let mut approach = None;
+        'search: for back in PRE_PUSH_M {
+            for dir in [tool_z, press] {
+                let pre_pose = Translation3::from(-dir * back) * tcp;
+                for pre in ik_free_sorted(&closed, self.pusher, &pre_pose, &first) {
+                    let want = back - 0.004;
+                    let (onto, covered) =
+                        line_path(&closed, self.pusher, &pre, &pre_pose, &dir, want, 0.005);
+                    if covered >= want - 1e-6 {
+                        approach = Some((pre, onto));
+                        break 'search;
+                    }
+                }
+            }
         }
-        let mut onto = onto;
+        let (pre, mut onto) = approach.ok_or_else(|| {
+            format!(
+                "the {} arm cannot reach a pose behind the first pushing point",
+                self.pusher
+            )
+        })?;
         onto.push(first);
         let config = RrtConfig {
             seed: self.seed,
             time_limit_s: Some(2.0),
             ..RrtConfig::default()
         };
-        let path = rrt_connect(&closed, self.pusher, &m.q[self.pusher.index()], &pre, &config)
-            .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
+        let path = rrt_connect(
+            &closed,
+            self.pusher,
+            &m.q[self.pusher.index()],
+            &pre,
+            &config,
+        )
+        .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
         let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
-        let press_in = timed(&at_speed(&onto, 0.01, 0.03), 1.0)?;
+        let press_in = timed(&at_speed(&onto, 0.005, 0.03), 1.0)?;
         self.ready = Some((plan, push_traj, rope_traj, taken));
         lock(&ctx)
             .gripper(self.pusher, GripperCommand::close())
@@ -278,11 +305,18 @@ impl Run {
         hands: &HandSettings,
     ) -> Result<Phase, String> {
         if self.hand_overs >= MAX_HAND_OVERS {
-            return Err(format!("no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"));
+            return Err(format!(
+                "no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"
+            ));
         }
         self.hand_overs += 1;
         let holder = taker.other();
-        let hand = Point3::from(sc.robot().tcp_pose(holder, sc.joints(holder)).translation.vector);
+        let hand = Point3::from(
+            sc.robot()
+                .tcp_pose(holder, sc.joints(holder))
+                .translation
+                .vector,
+        );
         let up = (guide - hand).normalize();
         let mut last = String::new();
         for d in [0.35, 0.30, 0.25, 0.20, 0.15, 0.10] {
@@ -333,8 +367,28 @@ impl Run {
         let ctx = self.ctx.clone();
         let mut be = lock(&ctx);
         let rec = self.record.as_mut().ok_or("push not started")?;
-        let push_f = be.wrench(self.pusher).map_err(|e| e.to_string())?.force.norm();
-        let hand_f = be.wrench(self.holder).map_err(|e| e.to_string())?.force.norm();
+        let push_f = be
+            .wrench(self.pusher)
+            .map_err(|e| e.to_string())?
+            .force
+            .norm();
+        let hand_f = be
+            .wrench(self.holder)
+            .map_err(|e| e.to_string())?
+            .force
+            .norm();
+        let now = be.now_s();
+        self.recent.push_back((now, push_f, hand_f));
+        while self
+            .recent
+            .front()
+            .is_some_and(|r| r.0 < now - FORCE_WINDOW_S)
+        {
+            self.recent.pop_front();
+        }
+        let n = self.recent.len() as f64;
+        let push_f = self.recent.iter().map(|r| r.1).sum::<f64>() / n;
+        let hand_f = self.recent.iter().map(|r| r.2).sum::<f64>() / n;
         rec.measured_max_push_force_n = rec.measured_max_push_force_n.max(push_f);
         rec.measured_max_hand_force_n = rec.measured_max_hand_force_n.max(hand_f);
         let limit = rec.plan.settings.push_force_max;
@@ -362,14 +416,19 @@ impl Run {
             .object_detected
         {
             stop(&mut *be);
-            return Err(format!("the rope slipped out of the {} gripper during the push", self.holder));
+            return Err(format!(
+                "the rope slipped out of the {} gripper during the push",
+                self.holder
+            ));
         }
         let mut done = true;
         for arm in [self.pusher, self.holder] {
             match be.motion_state(arm).map_err(|e| e.to_string())? {
                 MotionState::Running { .. } | MotionState::Idle => done = false,
                 MotionState::Succeeded => {}
-                MotionState::Halted => return Err(format!("the {arm} arm was halted during the push")),
+                MotionState::Halted => {
+                    return Err(format!("the {arm} arm was halted during the push"));
+                }
                 MotionState::Failed { reason } => {
                     stop(&mut *be);
                     return Err(format!("the {arm} arm's push motion failed: {reason}"));
@@ -393,9 +452,20 @@ impl Run {
         sc.set_plate(None);
         let q = m.q[self.pusher.index()];
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
-        let (off, covered) = line_path(&sc, self.pusher, &q, &pose, &(pose.rotation * -Vector3::z()), 0.10, 0.01);
+        let (off, covered) = line_path(
+            &sc,
+            self.pusher,
+            &q,
+            &pose,
+            &(pose.rotation * -Vector3::z()),
+            0.10,
+            0.01,
+        );
         if covered < 0.02 {
-            return Err(format!("the {} fingertip cannot back off the plate", self.pusher));
+            return Err(format!(
+                "the {} fingertip cannot back off the plate",
+                self.pusher
+            ));
         }
         let away = timed(&at_speed(&off, 0.01, 0.05), 1.0)?;
         Ok(Phase::Retreat(Executor::new(
@@ -414,7 +484,11 @@ impl Run {
         if let Some(rec) = &self.record
             && let Ok(v) = serde_json::to_value(rec)
         {
-            self.ctx.log.lock().unwrap_or_else(|e| e.into_inner()).tumble = Some(v);
+            self.ctx
+                .log
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .tumble = Some(v);
         }
     }
 
@@ -495,6 +569,7 @@ impl StatefulAction for TumblePush {
             ready: None,
             record: None,
             seed,
+            recent: Default::default(),
         };
         match run.plan_next() {
             Ok(phase) => run.phase = phase,
@@ -513,10 +588,7 @@ impl StatefulAction for TumblePush {
             Ok(true) => {
                 let mut run = self.run.take().expect("checked above");
                 run.write_record();
-                let end = run
-                    .record
-                    .as_ref()
-                    .map_or(0.0, |r| r.planned_end_tilt_deg);
+                let end = run.record.as_ref().map_or(0.0, |r| r.planned_end_tilt_deg);
                 if let Some(r) = &run.record {
                     tracing::info!(
                         target: "hoist_skills",

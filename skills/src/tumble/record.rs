@@ -21,9 +21,10 @@ pub struct TumbleRecord {
     pub start_tilt_deg: f64,
     /// Tilt of the last planned instant (deg).
     pub planned_end_tilt_deg: f64,
-    /// Largest fingertip force measured by the pushing arm's wrist sensor while pushing (N).
+    /// Largest fingertip force measured by the pushing arm's wrist sensor while pushing (N, mean
+    /// over 0.1 s).
     pub measured_max_push_force_n: f64,
-    /// Largest hand force of the holding arm while the push ran (N).
+    /// Largest hand force of the holding arm while the push ran (N, mean over 0.1 s).
     pub measured_max_hand_force_n: f64,
     /// Rope the holding arm took in (+) or paid out (−) over the push, planned (mm).
     pub rope_taken_mm: f64,

@@ -22,7 +22,7 @@ use crate::tumble::{PlatePose, PushCandidate, RopeAction, TumblePlan};
 
 /// How far the pad tip is commanded into the face (m): it keeps contact in the simulator's
 /// contact model and on a real, slightly compliant plate.
-pub const PRESS_DEPTH: f64 = 0.002;
+pub const PRESS_DEPTH: f64 = 0.0005;
 /// In the rope-held-only instants the rope, not the push, places the plate: the fingertip trails
 /// this far (m) behind the face so that it does not fight the rope.
 pub const TRAIL: f64 = 0.003;
@@ -30,6 +30,8 @@ pub const TRAIL: f64 = 0.003;
 const CHECK_GAP: f64 = 0.001;
 /// Largest angle (deg) between the tool's approach axis and the face's inward normal.
 pub const MAX_TILT_DEG: f64 = 65.0;
+/// Largest joint change (rad) between the configurations of two consecutive instants.
+const MAX_KEY_CHANGE: f64 = 0.6;
 /// Sub-steps of the push trajectory per planned instant.
 pub const SUBSTEPS: usize = 10;
 
@@ -94,13 +96,17 @@ pub fn orientations(press: &Vector3<f64>, edge: &Vector3<f64>) -> Vec<UnitQuater
             &[*edge, -edge, tangent, -tangent]
         };
         for axis in axes {
-            let z = Rotation3::from_axis_angle(&Unit::new_normalize(*axis), tilt.to_radians()) * press;
+            let z =
+                Rotation3::from_axis_angle(&Unit::new_normalize(*axis), tilt.to_radians()) * press;
             let x0 = z
                 .cross(edge)
                 .try_normalize(1e-6)
                 .unwrap_or_else(|| z.cross(&Vector3::z()).normalize());
             for k in 0..12 {
-                let roll = Rotation3::from_axis_angle(&Unit::new_normalize(z), k as f64 * 30f64.to_radians());
+                let roll = Rotation3::from_axis_angle(
+                    &Unit::new_normalize(z),
+                    k as f64 * 30f64.to_radians(),
+                );
                 let x = roll * x0;
                 let y = z.cross(&x);
                 out.push(UnitQuaternion::from_rotation_matrix(
@@ -160,8 +166,8 @@ impl PushReach {
         e * self.along
     }
 
-    /// Whether `c` can be pushed; keeps every configuration found.
-    pub fn check(&mut self, c: &PushCandidate) -> bool {
+    /// Reachable configurations pushing at `c` (at most `cap`, nearest to `seed` among those).
+    fn poses_at(&mut self, c: &PushCandidate, cap: usize, seed: &Joints) -> Vec<PushPose> {
         self.set_plate(c.tilt);
         let edge = c.plate_pose.rotation * Vector3::z();
         let point = c.point + self.offset(&edge);
@@ -169,9 +175,11 @@ impl PushReach {
         for rot in orientations(&c.press_direction, &edge) {
             // Checked with the tip just short of the face, so that any contact is a collision
             // (one boolean query); the push itself presses PRESS_DEPTH in, pads only.
-            let tcp = self.tip.tcp_for(&rot, &point, &c.press_direction, -CHECK_GAP);
+            let tcp = self
+                .tip
+                .tcp_for(&rot, &point, &c.press_direction, -CHECK_GAP);
             for s in self.scene.robot().ik_tcp(self.arm, &tcp).iter() {
-                let q = wrap_near(&s.q, &self.seed);
+                let q = wrap_near(&s.q, seed);
                 if within_limits(&q, 0.0) && !self.scene.collides(self.arm, &q) {
                     poses.push(PushPose {
                         q,
@@ -179,10 +187,17 @@ impl PushReach {
                     });
                 }
             }
-            if poses.len() >= 8 {
+            if poses.len() >= cap {
                 break;
             }
         }
+        poses
+    }
+
+    /// Whether `c` can be pushed; keeps the configurations found.
+    pub fn check(&mut self, c: &PushCandidate) -> bool {
+        let seed = self.seed;
+        let poses = self.poses_at(c, 8, &seed);
         let ok = !poses.is_empty();
         self.found.insert((c.step, c.candidate), poses);
         ok
@@ -195,20 +210,53 @@ impl PushReach {
     pub fn push_samples(&mut self, plan: &TumblePlan) -> Result<Vec<(f64, Joints)>, String> {
         let mut keys: Vec<PushPose> = Vec::with_capacity(plan.instants.len());
         let mut prev = self.seed;
+        let nearest = |poses: &[PushPose], prev: &Joints| {
+            poses
+                .iter()
+                .map(|p| PushPose {
+                    q: wrap_near(&p.q, prev),
+                    in_plate: p.in_plate,
+                })
+                .min_by(|a, b| {
+                    joint_distance_sq(&a.q, prev).total_cmp(&joint_distance_sq(&b.q, prev))
+                })
+        };
         for p in &plan.instants {
             let poses = self
                 .found
                 .get(&(p.step, p.candidate))
-                .ok_or_else(|| format!("instant {} was not checked", p.step))?;
-            let best = poses
-                .iter()
-                .min_by(|a, b| {
-                    joint_distance_sq(&a.q, &prev).total_cmp(&joint_distance_sq(&b.q, &prev))
-                })
+                .ok_or_else(|| format!("instant {} was not checked", p.step))?
+                .clone();
+            let mut best = nearest(&poses, &prev)
                 .ok_or_else(|| format!("no configuration for instant {}", p.step))?;
-            let q = wrap_near(&best.q, &prev);
-            keys.push(PushPose { q, in_plate: best.in_plate });
-            prev = q;
+            if p.step > 0 && max_change(&best.q, &prev) > MAX_KEY_CHANGE {
+                // The few configurations kept by the check are on another branch: search all.
+                let c = PushCandidate {
+                    step: p.step,
+                    tilt: p.tilt,
+                    point: p.point_world,
+                    press_direction: p.press_direction,
+                    plate_pose: p.plate_pose,
+                    candidate: p.candidate,
+                    face_u: p.face_u,
+                };
+                let all = self.poses_at(&c, usize::MAX, &prev);
+                if let Some(b) = nearest(&all, &prev) {
+                    best = b;
+                }
+                if max_change(&best.q, &prev) > MAX_KEY_CHANGE {
+                    return Err(format!(
+                        "the {} arm would have to change its configuration by {:.2} rad between \
+                         instants {} and {} of the push",
+                        self.arm,
+                        max_change(&best.q, &prev),
+                        p.step - 1,
+                        p.step
+                    ));
+                }
+            }
+            prev = best.q;
+            keys.push(best);
         }
         let dt = plan.settings.dt;
         // A configuration with the tool at `in_plate` on the face point `u` at `tilt`, nearest
@@ -232,8 +280,14 @@ impl PushReach {
             }
         };
         let p0 = &plan.instants[0];
-        let q0 = at(p0.tilt, p0.face_u, &keys[0].in_plate, depth(p0.rope), &keys[0].q)
-            .unwrap_or(keys[0].q);
+        let q0 = at(
+            p0.tilt,
+            p0.face_u,
+            &keys[0].in_plate,
+            depth(p0.rope),
+            &keys[0].q,
+        )
+        .unwrap_or(keys[0].q);
         let mut out = vec![(0.0, q0)];
         for i in 1..plan.instants.len() {
             let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
@@ -289,9 +343,15 @@ pub fn resample(profile: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
     (0..=n)
         .map(|k| {
             let t = (k as f64 * period).min(end);
-            let i = profile.partition_point(|p| p.0 <= t).clamp(1, profile.len() - 1);
+            let i = profile
+                .partition_point(|p| p.0 <= t)
+                .clamp(1, profile.len() - 1);
             let (a, b) = (profile[i - 1], profile[i]);
-            let s = if b.0 > a.0 { (t - a.0) / (b.0 - a.0) } else { 1.0 };
+            let s = if b.0 > a.0 {
+                (t - a.0) / (b.0 - a.0)
+            } else {
+                1.0
+            };
             (t, a.1 + s.clamp(0.0, 1.0) * (b.1 - a.1))
         })
         .collect()
@@ -323,4 +383,11 @@ pub fn holder_samples(
         prev = q;
     }
     Ok(out)
+}
+
+fn max_change(a: &Joints, b: &Joints) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }

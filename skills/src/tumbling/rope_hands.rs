@@ -48,11 +48,17 @@ impl Default for HandSettings {
 /// rope from 16 directions, the rope across the pads (along the tool's y), both ways round.
 pub fn rope_grasps(point: &Point3<f64>, axis: &Vector3<f64>) -> Vec<Isometry3<f64>> {
     let y0 = axis.normalize();
-    let side = if y0.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let side = if y0.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let z0 = y0.cross(&side).normalize();
     let mut out = Vec::new();
     for k in 0..16 {
-        let z = Rotation3::from_axis_angle(&Unit::new_normalize(y0), k as f64 * 22.5f64.to_radians()) * z0;
+        let z =
+            Rotation3::from_axis_angle(&Unit::new_normalize(y0), k as f64 * 22.5f64.to_radians())
+                * z0;
         for y in [y0, -y0] {
             let x = y.cross(&z);
             out.push(Isometry3::from_parts(
@@ -92,7 +98,15 @@ pub fn take_over(
     let mut open_scene = scene.clone();
     open_scene.set_gripper_width(taker, OPEN_WIDTH);
     let mut tried = 0;
-    for grasp in rope_grasps(point, axis) {
+    // Approaching from the robot's side (+x) first: backing off then moves the hand toward the
+    // robot, away from the plate.
+    let mut grasps = rope_grasps(point, axis);
+    grasps.sort_by(|a, b| {
+        let ax = (a.rotation * Vector3::z()).x;
+        let bx = (b.rotation * Vector3::z()).x;
+        bx.total_cmp(&ax)
+    });
+    for grasp in grasps {
         let back = grasp * Translation3::new(0.0, 0.0, -s.approach);
         for q_pre in ik_free_sorted(&open_scene, taker, &back, &q_taker) {
             tried += 1;
