@@ -12,7 +12,10 @@ use crate::pulling::{InitGoalPairs, LiftMemory, TiltModel, TiltPrediction};
 /// d̂_i = d_{i−1}(α_thld − α_i)/(α_i − α_{i−1}). Before the first pull (or after one that did not
 /// lift the plate) the prediction is geometric: the rope taut over the falls to the plate turning
 /// about its pivot edge, the hooked edge coming d/falls nearer the upper pin — an upper bound,
-/// since stretch and slack only lower the real tilt.
+/// since stretch and slack only lower the real tilt. After a pull the geometry still bounds the
+/// paper's rule (the larger tilt, the shorter d̂): the rule extrapolates the previous pull's
+/// mean rate, but the tilt grows faster the higher the plate stands, so alone it over-lifts
+/// ([`crate::pulling::TiltPrediction`]).
 ///
 /// - SUCCESS: `prediction` (used by SwitchArm and Pull to shorten any pair), `max_pull_mm` (d̂)
 ///   and `predicted_tilt_deg` (for the best pair after shortening) are written.
@@ -41,7 +44,8 @@ impl PredictAngle {
                 .optional()
                 .doc("the lift's memory: the previous pull (α_{i−1}, d_{i−1})"),
             PortDef::output::<TiltPrediction>("prediction").doc("the model, for shortening pulls"),
-            PortDef::output::<f64>("max_pull_mm").doc("d̂: the longest pull below the threshold (mm)"),
+            PortDef::output::<f64>("max_pull_mm")
+                .doc("d̂: the longest pull below the threshold (mm)"),
             PortDef::output::<f64>("predicted_tilt_deg")
                 .doc("the tilt after the best pair's pull, shortened (deg)"),
         ]
@@ -73,7 +77,10 @@ impl SyncAction for PredictAngle {
             .last_pull()
             .map(|p| (p.tilt_before_deg, p.distance_m));
         let p = TiltPrediction::new(tilt, threshold, previous, geometry);
-        let planned = pairs.as_ref().and_then(|p| p.pairs.first()).map(|b| b.pull_m);
+        let planned = pairs
+            .as_ref()
+            .and_then(|p| p.pairs.first())
+            .map(|b| b.pull_m);
         let d = planned.map_or(p.max_pull_m, |d| p.limit(d));
         let predicted = p.predict_deg(d);
         tracing::info!(
@@ -81,7 +88,11 @@ impl SyncAction for PredictAngle {
             threshold_deg = threshold,
             max_pull_mm = p.max_pull_m * 1e3,
             predicted_deg = predicted,
-            model = if matches!(p.model, TiltModel::Previous { .. }) { "previous pull" } else { "geometry" },
+            model = if matches!(p.model, TiltModel::Previous { .. }) {
+                "previous pull"
+            } else {
+                "geometry"
+            },
             "tilt predicted"
         );
         if t.port_entry("max_pull_mm").is_some() {

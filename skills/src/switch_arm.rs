@@ -33,7 +33,8 @@ pub struct SwitchArm {
 
 impl SwitchArm {
     pub fn ports() -> Vec<PortDef> {
-        let mut p = vec![PortDef::input::<String>("to").doc("the arm that takes the rope: left or right")];
+        let mut p =
+            vec![PortDef::input::<String>("to").doc("the arm that takes the rope: left or right")];
         p.extend(common_ports());
         p
     }
@@ -50,7 +51,8 @@ impl StatefulAction for SwitchArm {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err((e, memory)) => {
+            Err(failed) => {
+                let (e, memory) = *failed;
                 write_memory(t, memory)?;
                 t.fail_with(e.to_string())
             }
@@ -59,7 +61,9 @@ impl StatefulAction for SwitchArm {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("SwitchArm polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "SwitchArm polled without an action",
+            ));
         };
         match r.poll() {
             Ok(Progress::Running) => Ok(NodeStatus::Running),
