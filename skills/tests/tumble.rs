@@ -7,6 +7,8 @@ mod common;
 
 #[path = "tumble/ablations.rs"]
 mod ablations;
+#[path = "tumble/execution.rs"]
+mod execution;
 #[path = "tumble/force.rs"]
 mod force;
 #[path = "tumble/kinematics.rs"]
