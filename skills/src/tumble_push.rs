@@ -319,7 +319,8 @@ impl Run {
         );
         let up = (guide - hand).normalize();
         let mut last = String::new();
-        for d in [0.35, 0.30, 0.25, 0.20, 0.15, 0.10] {
+        // Mid-way up first: a grasp at the top of the arm's reach leaves no room to loosen.
+        for d in [0.20, 0.25, 0.15, 0.30, 0.10, 0.35] {
             match take_over(sc, taker, &(hand + up * d), &up, hands) {
                 Ok(t) => {
                     return Ok(Phase::Prepare(Executor::new(

@@ -138,18 +138,14 @@ pub fn take_over(
             held.set_joints(taker, q_grasp);
             held.set_gripper_width(holder, OPEN_WIDTH);
             let h_pose = robot.tcp_pose(holder, &q_holder);
-            let (off, off_len) = line_path(
-                &held,
-                holder,
-                &q_holder,
-                &h_pose,
-                &(h_pose.rotation * -Vector3::z()),
-                0.10,
-                0.01,
-            );
-            if off_len < 0.05 {
+            // Back along its approach axis, else toward the robot, else down.
+            let off = [h_pose.rotation * -Vector3::z(), -Vector3::x(), -Vector3::z()]
+                .iter()
+                .map(|d| line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01))
+                .find(|(_, len)| *len >= 0.05);
+            let Some((off, _)) = off else {
                 continue;
-            }
+            };
             let config = RrtConfig {
                 seed: s.seed,
                 time_limit_s: Some(0.5),
@@ -235,7 +231,13 @@ pub fn stroke(
     let hand = Point3::from(pose.translation.vector);
     let toward = (guide - hand).normalize();
     let dir = if feed { toward } else { -toward };
-    let (path, length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    let (mut path, mut length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    if length < s.max_stroke - 1e-6 && path.len() > 9 {
+        // Stopped by the arm's reach: end 80 mm short of it, so that the hand can still back
+        // off the rope at the hand-over.
+        path.truncate(path.len() - 8);
+        length -= 0.08;
+    }
     if length < s.min_stroke {
         return Err(format!(
             "the {arm} arm can move the rope only {:.0} mm {} the guide sheave from its grasp",
