@@ -19,6 +19,7 @@ pub mod perception;
 pub mod pulling;
 pub mod register;
 pub mod tumble;
+pub mod tumbling;
 pub mod viz;
 
 pub mod detect_plate;
@@ -26,8 +27,10 @@ pub mod detect_rope;
 pub mod predict_angle;
 pub mod pull;
 pub mod regrip;
+pub mod return_rope;
 pub mod score_goals;
 pub mod switch_arm;
+pub mod tumble_push;
 
 pub use register::register;
 
