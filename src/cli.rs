@@ -208,16 +208,47 @@ pub struct ExperimentArgs {
 
 #[derive(Debug, Subcommand)]
 pub enum ExperimentCommand {
-    /// The paper's §V experiments: Tables II–IV and Figs. 8–14.
-    Paper {
-        #[arg(long, default_value = "out/paper")]
-        out: PathBuf,
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Runs per goal-distribution figure (the paper uses 15).
-        #[arg(long, default_value_t = 15)]
-        runs: usize,
-    },
+    /// The paper's §V experiments: Tables II–IV and Figs. 8–10, 12–14, with the paper's
+    /// numbers beside ours.
+    Paper(PaperArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// Where the tables (Markdown, JSON), figures (SVG) and every run's report go.
+    #[arg(long, default_value = "out/paper")]
+    pub out: PathBuf,
+    /// Runs in parallel (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Runs per goal-distribution figure (the paper uses 15).
+    #[arg(long, default_value_t = 15)]
+    pub runs: usize,
+    /// Runs (seeds) averaged in each Table II cell.
+    #[arg(long, default_value_t = 1)]
+    pub table_runs: usize,
+    /// The plates of Tables II–IV and Figs. 12–14: names of scenarios/NAME.yaml, or scenario
+    /// files; comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "acrylic,stainless,plywood")]
+    pub plates: Vec<String>,
+    /// The plate of the goal-distribution figures (Figs. 8–10).
+    #[arg(long, default_value = "acrylic")]
+    pub figure_plate: String,
+    /// The lifting tree every run executes.
+    #[arg(long, default_value = "trees/lift_plate.xml")]
+    pub tree: PathBuf,
+    /// Override a scenario value in every run, e.g. `planner.goal_samples=200`; repeatable.
+    /// The experiment sets `planner.weights`, `planner.seed` and `obstacles` itself.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// The first seed; run k uses seed + k.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// No progress bar or per-run lines.
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub plugins: PluginArgs,
 }
 
 #[derive(Debug, Args)]

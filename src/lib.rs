@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod commands;
 pub mod exit;
+pub mod experiment;
 pub mod plots;
 pub mod report;
 pub mod run;

@@ -2,6 +2,7 @@
 
 mod bt_differential;
 mod engine_cli;
+mod experiment;
 mod plugins;
 mod run_sim;
 mod run_ur3e;

@@ -3,9 +3,9 @@
 mod bench;
 pub mod common;
 mod convert;
+mod experiment;
 mod ik;
 mod nodes;
-mod not_yet;
 mod run;
 pub mod test;
 pub mod tick;
@@ -26,7 +26,7 @@ pub fn dispatch(command: Command) -> Outcome {
         Command::Test(a) => test::run(&a),
         Command::Bench(a) => bench::run(&a),
         Command::Ik(args) => ik::run(&args),
-        Command::Experiment(_) => not_yet::report("experiment"),
+        Command::Experiment(a) => experiment::run(&a),
         Command::Ur3e(args) => ur3e::run(args),
     }
 }

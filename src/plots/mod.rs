@@ -1,11 +1,15 @@
 //! SVG plots of what a run decided, written next to its report (plotters' SVG backend: no
 //! system fonts needed).
 
+mod goals;
 mod tumble;
 
-pub use tumble::{ARROW_MIN_N, TumbleStyle, tumble_svg, write_tumble_svg};
+pub use goals::{BoxMm, GoalPlot, GoalStyle, goals_svg};
+pub use tumble::{
+    ARROW_MIN_N, GridPanel, TumbleStyle, tumble_grid_svg, tumble_svg, write_tumble_svg,
+};
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
@@ -19,4 +23,12 @@ pub enum PlotError {
         path: PathBuf,
         source: std::io::Error,
     },
+}
+
+/// Writes an SVG document to `path`.
+pub fn write_svg(svg: &str, path: &Path) -> Result<(), PlotError> {
+    std::fs::write(path, svg).map_err(|source| PlotError::Write {
+        path: path.to_path_buf(),
+        source,
+    })
 }

@@ -49,8 +49,18 @@ fn arrow(tail: Vector2<f64>, tip: Vector2<f64>, head_mm: f64) -> Vec<(f64, f64)>
         .collect()
 }
 
-/// The plot as an SVG document.
-pub fn tumble_svg(plan: &TumblePlan) -> Result<String, PlotError> {
+/// What a plot of one plan draws, in plane millimetres.
+struct Scene {
+    outlines: Vec<Vec<(f64, f64)>>,
+    arrows: Vec<(Vec<(f64, f64)>, RGBColor)>,
+    points: Vec<(f64, f64)>,
+    /// x0, x1, y0, y1 around everything drawn, padded.
+    bounds: (f64, f64, f64, f64),
+    /// Millimetres per newton of the arrows.
+    scale: f64,
+}
+
+fn scene(plan: &TumblePlan) -> Scene {
     let style = TumbleStyle::DEFAULT;
     let plate = &plan.plate;
     let mm = |v: Vector2<f64>| v * 1e3;
@@ -132,7 +142,113 @@ pub fn tumble_svg(plan: &TumblePlan) -> Result<String, PlotError> {
         (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
     }
     let pad = 0.05 * (x1 - x0).max(y1 - y0);
-    let (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
+    Scene {
+        outlines,
+        arrows,
+        points,
+        bounds: (x0 - pad, x1 + pad, y0 - pad, y1 + pad),
+        scale,
+    }
+}
+
+/// Grows `bounds` in one direction so that a plot area of `w × h` pixels shows millimetres
+/// equally on both axes.
+fn fit_aspect(bounds: (f64, f64, f64, f64), w: f64, h: f64) -> (f64, f64, f64, f64) {
+    let (x0, x1, y0, y1) = bounds;
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    if dx / dy > w / h {
+        let grow = (dx * h / w - dy) / 2.0;
+        (x0, x1, y0 - grow, y1 + grow)
+    } else {
+        let grow = (dy * w / h - dx) / 2.0;
+        (x0 - grow, x1 + grow, y0, y1)
+    }
+}
+
+fn draw_error(e: &dyn std::fmt::Display) -> PlotError {
+    PlotError::Draw {
+        reason: e.to_string(),
+    }
+}
+
+/// Draws `scene` in `bounds` on `area` under `caption`.
+fn draw_scene<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    scene: &Scene,
+    bounds: (f64, f64, f64, f64),
+    caption: String,
+    font: u32,
+    axis_names: bool,
+) -> Result<(), PlotError> {
+    let style = TumbleStyle::DEFAULT;
+    let (x0, x1, y0, y1) = bounds;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", font))
+        .margin(10)
+        .x_label_area_size(if axis_names { 40 } else { 25 })
+        .y_label_area_size(if axis_names { 50 } else { 40 })
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| draw_error(&e))?;
+    let mut mesh = chart.configure_mesh();
+    mesh.light_line_style(WHITE);
+    if axis_names {
+        mesh.x_desc("a (mm): horizontal, toward the hooked edge's side")
+            .y_desc("z (mm) above the table");
+    }
+    mesh.draw().map_err(|e| draw_error(&e))?;
+    // The table top.
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(x0, 0.0), (x1, 0.0)],
+            BLACK.stroke_width(2),
+        )))
+        .map_err(|e| draw_error(&e))?;
+    chart
+        .draw_series(
+            scene
+                .outlines
+                .iter()
+                .map(|o| PathElement::new(o.clone(), style.outline.stroke_width(1))),
+        )
+        .map_err(|e| draw_error(&e))?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            scene.points.clone(),
+            style.push.mix(0.5).stroke_width(1),
+        )))
+        .map_err(|e| draw_error(&e))?;
+    chart
+        .draw_series(
+            scene
+                .points
+                .iter()
+                .map(|&p| Circle::new(p, 3, style.push.filled())),
+        )
+        .map_err(|e| draw_error(&e))?;
+    chart
+        .draw_series(
+            scene
+                .arrows
+                .iter()
+                .map(|(a, colour)| PathElement::new(a.clone(), colour.stroke_width(2))),
+        )
+        .map_err(|e| draw_error(&e))?;
+    Ok(())
+}
+
+fn legend(scale: Option<f64>) -> String {
+    let scale = scale.map_or_else(String::new, |s| format!("; 1 N = {s:.1} mm"));
+    format!(
+        "rope held: red F1 (fingertip), blue T (rope), green F0 (table); rope loosened: orange \
+         F1{scale}"
+    )
+}
+
+/// The plot as an SVG document.
+pub fn tumble_svg(plan: &TumblePlan) -> Result<String, PlotError> {
+    let plate = &plan.plate;
+    let scene = scene(plan);
+    let (x0, x1, y0, y1) = scene.bounds;
     let width = 900u32;
     let plot_w = f64::from(width - 80);
     let legend_h = 30;
@@ -148,81 +264,122 @@ pub fn tumble_svg(plan: &TumblePlan) -> Result<String, PlotError> {
         plan.instants.len(),
         plan.max_push_force
     );
-    let legend = format!(
-        "rope held: red F1 (fingertip), blue T (rope), green F0 (table); rope loosened: orange \
-         F1; 1 N = {scale:.1} mm"
-    );
-    let draw = |e: &dyn std::fmt::Display| PlotError::Draw {
-        reason: e.to_string(),
-    };
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| draw(&e))?;
+        root.fill(&WHITE).map_err(|e| draw_error(&e))?;
         let (upper, lower) = root.split_vertically(height - legend_h);
-        let mut chart = ChartBuilder::on(&upper)
-            .caption(title, ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| draw(&e))?;
-        chart
-            .configure_mesh()
-            .light_line_style(WHITE)
-            .x_desc("a (mm): horizontal, toward the hooked edge's side")
-            .y_desc("z (mm) above the table")
-            .draw()
-            .map_err(|e| draw(&e))?;
-        // The table top.
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                vec![(x0, 0.0), (x1, 0.0)],
-                BLACK.stroke_width(2),
-            )))
-            .map_err(|e| draw(&e))?;
-        chart
-            .draw_series(
-                outlines
-                    .iter()
-                    .map(|o| PathElement::new(o.clone(), style.outline.stroke_width(1))),
-            )
-            .map_err(|e| draw(&e))?;
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                points.clone(),
-                style.push.mix(0.5).stroke_width(1),
-            )))
-            .map_err(|e| draw(&e))?;
-        chart
-            .draw_series(
-                points
-                    .iter()
-                    .map(|&p| Circle::new(p, 3, style.push.filled())),
-            )
-            .map_err(|e| draw(&e))?;
-        chart
-            .draw_series(
-                arrows
-                    .iter()
-                    .map(|(a, colour)| PathElement::new(a.clone(), colour.stroke_width(2))),
-            )
-            .map_err(|e| draw(&e))?;
+        draw_scene(&upper, &scene, scene.bounds, title, 16, true)?;
         lower
-            .draw(&Text::new(legend, (60, 8), ("sans-serif", 13).into_font()))
-            .map_err(|e| draw(&e))?;
-        root.present().map_err(|e| draw(&e))?;
+            .draw(&Text::new(
+                legend(Some(scene.scale)),
+                (60, 8),
+                ("sans-serif", 13).into_font(),
+            ))
+            .map_err(|e| draw_error(&e))?;
+        root.present().map_err(|e| draw_error(&e))?;
+    }
+    Ok(svg)
+}
+
+/// One panel of a grid of tumbling plots: a plan, or why there is none.
+pub struct GridPanel<'a> {
+    pub caption: String,
+    pub plan: Result<&'a TumblePlan, String>,
+}
+
+/// Panel size of [`tumble_grid_svg`] (px).
+const PANEL_W: u32 = 440;
+const PANEL_H: u32 = 340;
+
+/// Plans side by side, a row per variant and a column per plate, as the paper's Figs. 12–14:
+/// `rows` are (row title, panels). Each panel has its own force scale and equal axes.
+pub fn tumble_grid_svg(title: &str, rows: &[(String, Vec<GridPanel<'_>>)]) -> Result<String, PlotError> {
+    let columns = rows.iter().map(|(_, p)| p.len()).max().unwrap_or(1).max(1) as u32;
+    let row_title_h = 24;
+    let (top, bottom) = (40, 30);
+    // Wide enough for the legend even with one column.
+    let width = (columns * PANEL_W).max(900);
+    let height = top + rows.len() as u32 * (PANEL_H + row_title_h) + bottom;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| draw_error(&e))?;
+        root.draw(&Text::new(
+            title.to_owned(),
+            (10, 10),
+            ("sans-serif", 20).into_font(),
+        ))
+        .map_err(|e| draw_error(&e))?;
+        for (r, (row_title, panels)) in rows.iter().enumerate() {
+            let y = top + r as u32 * (PANEL_H + row_title_h);
+            root.draw(&Text::new(
+                row_title.clone(),
+                (10, y as i32 + 4),
+                ("sans-serif", 15).into_font(),
+            ))
+            .map_err(|e| draw_error(&e))?;
+            for (c, panel) in panels.iter().enumerate() {
+                let x = c as u32 * PANEL_W;
+                let area = root.clone().shrink(
+                    (x, y + row_title_h),
+                    (PANEL_W, PANEL_H),
+                );
+                match &panel.plan {
+                    Ok(plan) => {
+                        let scene = scene(plan);
+                        // The chart's plot area inside the caption, margins and labels.
+                        let (w, h) = (f64::from(PANEL_W - 60), f64::from(PANEL_H - 70));
+                        let bounds = fit_aspect(scene.bounds, w, h);
+                        draw_scene(&area, &scene, bounds, panel.caption.clone(), 12, false)?;
+                    }
+                    Err(why) => {
+                        area.draw(&Text::new(
+                            panel.caption.clone(),
+                            (10, 10),
+                            ("sans-serif", 12).into_font(),
+                        ))
+                        .map_err(|e| draw_error(&e))?;
+                        let mut line = String::from("no plan: ");
+                        let mut k = 0;
+                        for word in why.split_whitespace() {
+                            if line.len() + word.len() > 60 {
+                                area.draw(&Text::new(
+                                    line.clone(),
+                                    (10, 40 + 16 * k),
+                                    ("sans-serif", 12).into_font().color(&RED),
+                                ))
+                                .map_err(|e| draw_error(&e))?;
+                                line.clear();
+                                k += 1;
+                            }
+                            line.push_str(word);
+                            line.push(' ');
+                        }
+                        area.draw(&Text::new(
+                            line,
+                            (10, 40 + 16 * k),
+                            ("sans-serif", 12).into_font().color(&RED),
+                        ))
+                        .map_err(|e| draw_error(&e))?;
+                    }
+                }
+            }
+        }
+        root.draw(&Text::new(
+            legend(None),
+            (10, height as i32 - bottom as i32 + 8),
+            ("sans-serif", 13).into_font(),
+        ))
+        .map_err(|e| draw_error(&e))?;
+        root.present().map_err(|e| draw_error(&e))?;
     }
     Ok(svg)
 }
 
 /// Writes the plot of `plan` to `path`.
 pub fn write_tumble_svg(plan: &TumblePlan, path: &Path) -> Result<(), PlotError> {
-    let svg = tumble_svg(plan)?;
-    std::fs::write(path, svg).map_err(|source| PlotError::Write {
-        path: path.to_path_buf(),
-        source,
-    })
+    super::write_svg(&tumble_svg(plan)?, path)
 }
 
 #[cfg(test)]
