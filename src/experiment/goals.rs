@@ -137,15 +137,13 @@ pub fn distribution(
                 .iter()
                 .filter(|p| p.kind == PullKind::Pull)
                 .enumerate()
-                .filter_map(|(i, p)| {
-                    Some(Goal {
-                        run_id: r.spec.id.clone(),
-                        seed: r.spec.seed,
-                        action: i + 1,
-                        arm: p.arm?,
-                        goal_mm: p.goal_mm?,
-                        q_total: p.q.as_ref().and_then(|q| q.total),
-                    })
+                .map(|(i, p)| Goal {
+                    run_id: r.spec.id.clone(),
+                    seed: r.spec.seed,
+                    action: i + 1,
+                    arm: p.arm,
+                    goal_mm: p.goal_mm,
+                    q_total: p.q.as_ref().map(|q| q.total),
                 })
         })
         .collect();

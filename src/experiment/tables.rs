@@ -52,7 +52,7 @@ impl CellNumbers {
                     r.report
                         .pulls
                         .iter()
-                        .filter(|p| p.arm == Some(arm) && p.kind == kind)
+                        .filter(|p| p.arm == arm && p.kind == kind)
                         .count() as f64
                 })
                 .sum::<f64>()
@@ -62,7 +62,7 @@ impl CellNumbers {
             mean(
                 runs.iter()
                     .flat_map(|r| pulls(r))
-                    .filter(|p| p.arm == Some(arm))
+                    .filter(|p| p.arm == arm)
                     .map(f),
             )
         };
@@ -172,7 +172,7 @@ pub fn table2(design: &Design, records: &[RunRecord], paper: &PaperTables) -> Ta
 /// One pulling action of Table III.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Action {
-    pub arm: Option<ArmId>,
+    pub arm: ArmId,
     pub distance_mm: f64,
     pub force_n: f64,
     /// Planning time of the action (s): initial grasps + init-goal pairs + motion.
@@ -280,7 +280,7 @@ pub fn table4(design: &Design, records: &[RunRecord], paper: &PaperTables) -> Ta
                 let mine: Vec<&PullRecord> = runs
                     .iter()
                     .flat_map(|r| pulls(r))
-                    .filter(|p| p.arm == Some(arm))
+                    .filter(|p| p.arm == arm)
                     .collect();
                 all.extend(mine.iter().map(|p| p.planning_s.total()));
                 let m = |f: fn(&PullRecord) -> f64| mean(mine.iter().map(|p| f(p)));
@@ -401,11 +401,10 @@ pub fn table2_markdown(t: &Table2) -> String {
     s
 }
 
-fn arm_name(a: Option<ArmId>) -> &'static str {
+fn arm_name(a: ArmId) -> &'static str {
     match a {
-        Some(ArmId::Left) => "Lft",
-        Some(ArmId::Right) => "Rgt",
-        None => "?",
+        ArmId::Left => "Lft",
+        ArmId::Right => "Rgt",
     }
 }
 
