@@ -229,7 +229,11 @@ pub struct PaperArgs {
     pub table_runs: usize,
     /// The plates of Tables II–IV and Figs. 12–14: names of scenarios/NAME.yaml, or scenario
     /// files; comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "acrylic,stainless,plywood")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "acrylic,stainless,plywood"
+    )]
     pub plates: Vec<String>,
     /// The plate of the goal-distribution figures (Figs. 8–10).
     #[arg(long, default_value = "acrylic")]

@@ -31,7 +31,10 @@ fn check_svg(dir: &Path, name: &str, dots: usize) {
         .descendants()
         .filter(|n| n.tag_name().name() == "circle")
         .count();
-    assert!(circles >= dots, "{name}: {circles} circles, expected ≥ {dots}");
+    assert!(
+        circles >= dots,
+        "{name}: {circles} circles, expected ≥ {dots}"
+    );
 }
 
 #[test]
@@ -94,7 +97,10 @@ fn a_reduced_paper_experiment_writes_sane_tables_and_figures() {
             let d = f(&ours["avg_distance_mm"][arm]);
             let force = f(&ours["avg_force_n"][arm]);
             assert!(d > 10.0 && d < 2000.0, "{w:?} {arm}: distance {d} mm");
-            assert!(force > 0.5 && force <= limit, "{w:?} {arm}: force {force} N");
+            assert!(
+                force > 0.5 && force <= limit,
+                "{w:?} {arm}: force {force} N"
+            );
         }
         assert!(f(&ours["max_hand_force_n"]) <= limit, "{ours}");
         // Our total average of one plate is the mean of its two arms.
@@ -102,7 +108,10 @@ fn a_reduced_paper_experiment_writes_sane_tables_and_figures() {
         let cell = paper.cell([w[0], w[1], w[2]], "acrylic").unwrap();
         assert_eq!(row["paper"], serde_json::to_value(cell).unwrap());
         let total = &paper.setting([w[0], w[1], w[2]]).unwrap().total_average;
-        assert_eq!(f(&s["paper_total_average"]["avg_distance_mm"]), total.avg_distance_mm);
+        assert_eq!(
+            f(&s["paper_total_average"]["avg_distance_mm"]),
+            total.avg_distance_mm
+        );
         if w == [1.0, 1.0, 1.0] {
             w111_actions = l + r;
         }
@@ -121,7 +130,10 @@ fn a_reduced_paper_experiment_writes_sane_tables_and_figures() {
     assert_eq!(plate["paper"].as_array().unwrap().len(), 5);
     assert_eq!(f(&plate["paper"][0]["distance_mm"]), 443.64);
     for a in actions {
-        assert!(f(&a["distance_mm"]) > 10.0 && f(&a["force_n"]) <= limit, "{a}");
+        assert!(
+            f(&a["distance_mm"]) > 10.0 && f(&a["force_n"]) <= limit,
+            "{a}"
+        );
         assert!(f(&a["planning_s"]) > 0.0, "{a}");
         assert!(f(&a["tilt_after_deg"]) > 20.0, "{a}");
     }
@@ -222,9 +234,18 @@ fn bad_options_exit_2_with_a_clear_message() {
     let out = dir.path().to_str().unwrap().to_owned();
     let cases: [(&[&str], &str); 5] = [
         (&["--runs", "0"], "--runs must be at least 1"),
-        (&["--plates", "acrylic,nosuch"], "plate 'nosuch': no scenario file"),
-        (&["--set", "planner.seed=3"], "--set planner.seed: the experiment sets this itself"),
-        (&["--tree", "trees/none.xml"], "trees/none.xml: no such tree file"),
+        (
+            &["--plates", "acrylic,nosuch"],
+            "plate 'nosuch': no scenario file",
+        ),
+        (
+            &["--set", "planner.seed=3"],
+            "--set planner.seed: the experiment sets this itself",
+        ),
+        (
+            &["--tree", "trees/none.xml"],
+            "trees/none.xml: no such tree file",
+        ),
         (&["--set", "plate.mass_kg=-1"], "plate.mass_kg"),
     ];
     for (extra, message) in cases {

@@ -59,7 +59,8 @@ impl GoalStats {
             goals
                 .iter()
                 .filter(|g| {
-                    (0..3).all(|i| (g.goal_mm[i] - o.center_mm[i]).abs() <= o.size_mm[i] / 2.0 + 50.0)
+                    (0..3)
+                        .all(|i| (g.goal_mm[i] - o.center_mm[i]).abs() <= o.size_mm[i] / 2.0 + 50.0)
                 })
                 .count()
         });
@@ -112,7 +113,11 @@ impl GoalDistribution {
             "fig{:0>2}_goals_{}{}",
             self.figure,
             super::design::weights_tag(self.weights),
-            if self.obstacle.is_some() { "_obstacle" } else { "" }
+            if self.obstacle.is_some() {
+                "_obstacle"
+            } else {
+                ""
+            }
         )
     }
 }

@@ -118,7 +118,11 @@ impl Writer<'_> {
         self.text(name, &(text + "\n"))
     }
 
-    fn svg(&mut self, name: &str, svg: Result<String, plots::PlotError>) -> Result<(), ExperimentError> {
+    fn svg(
+        &mut self,
+        name: &str,
+        svg: Result<String, plots::PlotError>,
+    ) -> Result<(), ExperimentError> {
         let path = self.out.join(name);
         svg.and_then(|s| plots::write_svg(&s, &path))
             .map_err(|e| ExperimentError(format!("{name}: {e}")))?;
@@ -207,7 +211,10 @@ fn tumble_grid(fig: &AblationFigure) -> Result<String, plots::PlotError> {
                     };
                     GridPanel {
                         caption,
-                        plan: p.plan.as_ref().ok_or_else(|| s.error.clone().unwrap_or_default()),
+                        plan: p
+                            .plan
+                            .as_ref()
+                            .ok_or_else(|| s.error.clone().unwrap_or_default()),
                     }
                 })
                 .collect();
@@ -238,7 +245,9 @@ pub fn run_paper(config: &PaperConfig) -> Result<PaperResult, ExperimentError> {
     let plates: Vec<TumblePlate> = design
         .plates
         .iter()
-        .map(|p| TumblePlate::from_scenario(&p.name, scenario_of(&p.name)?).map_err(ExperimentError))
+        .map(|p| {
+            TumblePlate::from_scenario(&p.name, scenario_of(&p.name)?).map_err(ExperimentError)
+        })
         .collect::<Result<_, _>>()?;
     let ablations = tumbling::ablations(&plates);
 
@@ -331,7 +340,10 @@ pub fn run_paper(config: &PaperConfig) -> Result<PaperResult, ExperimentError> {
                 .failure
                 .as_ref()
                 .map(|f| format!("{}: {}", f.node, f.reason)),
-            actions: [r.report.summary.actions.left, r.report.summary.actions.right],
+            actions: [
+                r.report.summary.actions.left,
+                r.report.summary.actions.right,
+            ],
             final_tilt_deg: r.report.plate.final_tilt_deg,
             max_hand_force_n: r.report.summary.max_hand_force_n,
             sim_time_s: r.report.summary.sim_time_s,

@@ -122,9 +122,21 @@ mod tests {
             let dist = mean(&|c| c.avg_distance_mm);
             let force = mean(&|c| c.avg_force_n);
             let t = &s.total_average;
-            assert!((actions - t.actions).abs() < 0.006, "{:?}: {actions}", s.weights);
-            assert!((dist - t.avg_distance_mm).abs() < 0.006, "{:?}: {dist}", s.weights);
-            assert!((force - t.avg_force_n).abs() < 0.006, "{:?}: {force}", s.weights);
+            assert!(
+                (actions - t.actions).abs() < 0.006,
+                "{:?}: {actions}",
+                s.weights
+            );
+            assert!(
+                (dist - t.avg_distance_mm).abs() < 0.006,
+                "{:?}: {dist}",
+                s.weights
+            );
+            assert!(
+                (force - t.avg_force_n).abs() < 0.006,
+                "{:?}: {force}",
+                s.weights
+            );
         }
         for (plate, actions) in &p.table3 {
             let cell = p.cell([1.0, 1.0, 1.0], plate).unwrap();
@@ -132,7 +144,10 @@ mod tests {
                 let mine: Vec<&PaperAction> = actions.iter().filter(|a| a.arm == *arm).collect();
                 assert_eq!(mine.len() as u32, cell.actions[i], "{plate} {arm}");
                 let d = mine.iter().map(|a| a.distance_mm).sum::<f64>() / mine.len() as f64;
-                assert!((d - cell.avg_distance_mm[i]).abs() < 0.01, "{plate} {arm}: {d}");
+                assert!(
+                    (d - cell.avg_distance_mm[i]).abs() < 0.01,
+                    "{plate} {arm}: {d}"
+                );
             }
         }
         assert_eq!(p.table4.len(), 3);

@@ -154,8 +154,5 @@ pub fn run_all(settings: &RunSettings, specs: &[RunSpec]) -> Result<Vec<RunRecor
 
 /// The report file of `id` under `dir`, relative to `out` for links.
 pub fn relative(path: &Path, out: &Path) -> String {
-    path.strip_prefix(out)
-        .unwrap_or(path)
-        .display()
-        .to_string()
+    path.strip_prefix(out).unwrap_or(path).display().to_string()
 }

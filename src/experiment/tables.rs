@@ -17,7 +17,9 @@ fn pulls(r: &RunRecord) -> impl Iterator<Item = &PullRecord> {
 }
 
 fn mean(xs: impl IntoIterator<Item = f64>) -> Option<f64> {
-    let (n, sum) = xs.into_iter().fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
+    let (n, sum) = xs
+        .into_iter()
+        .fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
     (n > 0).then(|| sum / n as f64)
 }
 
@@ -128,8 +130,11 @@ pub fn table2(design: &Design, records: &[RunRecord], paper: &PaperTables) -> Ta
                 .plates
                 .iter()
                 .map(|plate| {
-                    let ids: Vec<String> =
-                        design.table_cell(plate, w).into_iter().map(|s| s.id).collect();
+                    let ids: Vec<String> = design
+                        .table_cell(plate, w)
+                        .into_iter()
+                        .map(|s| s.id)
+                        .collect();
                     let runs = find(records, &ids);
                     Table2Row {
                         plate: plate.name.clone(),
@@ -274,7 +279,11 @@ pub fn table4(design: &Design, records: &[RunRecord], paper: &PaperTables) -> Ta
         .plates
         .iter()
         .map(|plate: &Plate| {
-            let ids: Vec<String> = design.table_cell(plate, w).into_iter().map(|s| s.id).collect();
+            let ids: Vec<String> = design
+                .table_cell(plate, w)
+                .into_iter()
+                .map(|s| s.id)
+                .collect();
             let runs = find(records, &ids);
             let ours = per_arm(|arm| {
                 let mine: Vec<&PullRecord> = runs
@@ -420,7 +429,11 @@ pub fn table3_markdown(t: &Table3) -> String {
     );
     for p in &t.plates {
         let n = p.actions.len().max(p.paper.len());
-        let outcome = if p.reached { "reached the threshold" } else { "did not reach the threshold" };
+        let outcome = if p.reached {
+            "reached the threshold"
+        } else {
+            "did not reach the threshold"
+        };
         let _ = writeln!(
             s,
             "### {} (run `{}`: {outcome}, final tilt {}°, {} regrip(s))\n",
@@ -453,10 +466,16 @@ pub fn table3_markdown(t: &Table3) -> String {
             row("Distance (mm)", &|i| {
                 ours(i).map(|a| format!("{:.2}", a.distance_mm))
             }),
-            row("paper", &|i| paper(i).map(|a| format!("{:.2}", a.distance_mm))),
-            row("Force (N)", &|i| ours(i).map(|a| format!("{:.2}", a.force_n))),
+            row("paper", &|i| {
+                paper(i).map(|a| format!("{:.2}", a.distance_mm))
+            }),
+            row("Force (N)", &|i| {
+                ours(i).map(|a| format!("{:.2}", a.force_n))
+            }),
             row("paper", &|i| paper(i).map(|a| format!("{:.2}", a.force_n))),
-            row("Time (s)", &|i| ours(i).map(|a| format!("{:.3}", a.planning_s))),
+            row("Time (s)", &|i| {
+                ours(i).map(|a| format!("{:.3}", a.planning_s))
+            }),
             row("paper", &|i| paper(i).map(|a| format!("{:.2}", a.time_s))),
             row("Tilt after (°)", &|i| {
                 ours(i).map(|a| num(a.tilt_after_deg, 1))
@@ -497,21 +516,33 @@ pub fn table4_markdown(t: &Table4) -> String {
     let rows: [(&str, Part); 4] = [
         (
             "Initial grasps (s)",
-            (|o| o.initial_grasps_s, |p| [p.initial_grasps_s.right, p.initial_grasps_s.left]),
+            (
+                |o| o.initial_grasps_s,
+                |p| [p.initial_grasps_s.right, p.initial_grasps_s.left],
+            ),
         ),
         (
             "Init-goal pairs (s)",
-            (|o| o.init_goal_s, |p| [p.init_goal_s.right, p.init_goal_s.left]),
+            (
+                |o| o.init_goal_s,
+                |p| [p.init_goal_s.right, p.init_goal_s.left],
+            ),
         ),
-        ("QP + RRT (s)", (|o| o.motion_s, |p| [p.motion_s.right, p.motion_s.left])),
+        (
+            "QP + RRT (s)",
+            (|o| o.motion_s, |p| [p.motion_s.right, p.motion_s.left]),
+        ),
         (
             "Whole action (s)",
-            (|o| o.total_s, |p| {
-                [
-                    p.initial_grasps_s.right + p.init_goal_s.right + p.motion_s.right,
-                    p.initial_grasps_s.left + p.init_goal_s.left + p.motion_s.left,
-                ]
-            }),
+            (
+                |o| o.total_s,
+                |p| {
+                    [
+                        p.initial_grasps_s.right + p.init_goal_s.right + p.motion_s.right,
+                        p.initial_grasps_s.left + p.init_goal_s.left + p.motion_s.left,
+                    ]
+                },
+            ),
         ),
     ];
     for (name, (ours, paper)) in rows {

@@ -291,7 +291,10 @@ fn figure_rows(figure: &str) -> Vec<Row> {
         "13" => vec![
             ("(a) v_max raised, γ 20°", v_max([45.0, 50.0, 60.0])),
             ("(b) v_max raised more, γ 20°", v_max([60.0, 70.0, 75.0])),
-            ("(c) γ raised", gamma([40.0, 30.0, 40.0], [30.0, 30.0, 45.0])),
+            (
+                "(c) γ raised",
+                gamma([40.0, 30.0, 40.0], [30.0, 30.0, 45.0]),
+            ),
             (
                 "(d) γ raised more",
                 gamma([60.0, 50.0, 60.0], [30.0, 30.0, 45.0]),

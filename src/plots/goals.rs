@@ -150,7 +150,10 @@ pub fn goals_svg(plot: &GoalPlot) -> Result<String, PlotError> {
         View {
             caption: "top view",
             axes: (1, 0),
-            names: ("y (mm): + is the left arm's side", "x (mm): away from the robot"),
+            names: (
+                "y (mm): + is the left arm's side",
+                "x (mm): away from the robot",
+            ),
         },
         View {
             caption: "front view (seen from the robot)",
@@ -237,6 +240,8 @@ mod tests {
             .filter(|n| n.attribute("fill") == Some(colour(style.obstacle).as_str()))
             .count();
         assert_eq!(boxes, 2);
-        assert!(text.contains("left arm&apos;s goals (2)") || text.contains("left arm's goals (2)"));
+        assert!(
+            text.contains("left arm&apos;s goals (2)") || text.contains("left arm's goals (2)")
+        );
     }
 }

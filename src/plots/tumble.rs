@@ -294,7 +294,10 @@ const PANEL_H: u32 = 340;
 
 /// Plans side by side, a row per variant and a column per plate, as the paper's Figs. 12–14:
 /// `rows` are (row title, panels). Each panel has its own force scale and equal axes.
-pub fn tumble_grid_svg(title: &str, rows: &[(String, Vec<GridPanel<'_>>)]) -> Result<String, PlotError> {
+pub fn tumble_grid_svg(
+    title: &str,
+    rows: &[(String, Vec<GridPanel<'_>>)],
+) -> Result<String, PlotError> {
     let columns = rows.iter().map(|(_, p)| p.len()).max().unwrap_or(1).max(1) as u32;
     let row_title_h = 24;
     let (top, bottom) = (40, 30);
@@ -321,10 +324,9 @@ pub fn tumble_grid_svg(title: &str, rows: &[(String, Vec<GridPanel<'_>>)]) -> Re
             .map_err(|e| draw_error(&e))?;
             for (c, panel) in panels.iter().enumerate() {
                 let x = c as u32 * PANEL_W;
-                let area = root.clone().shrink(
-                    (x, y + row_title_h),
-                    (PANEL_W, PANEL_H),
-                );
+                let area = root
+                    .clone()
+                    .shrink((x, y + row_title_h), (PANEL_W, PANEL_H));
                 match &panel.plan {
                     Ok(plan) => {
                         let scene = scene(plan);
