@@ -63,11 +63,13 @@ pub struct ObstacleBox {
 }
 
 impl ObstacleBox {
-    /// The obstacle of Fig. 10b: a 150 mm cube on the robot's centre line, in the middle of
-    /// both arms' goal regions (x 100–500 mm, z 1194–1694 mm), below the rope's grasp points.
+    /// The obstacle of Fig. 10b: a 150 × 350 × 150 mm block across the robot's centre line,
+    /// 100–250 mm in front of the arms' bases and 1375–1525 mm high — where the goals with
+    /// ω = [0, 0, 1] go without it (the arms are most dexterous there), below the rope's grasp
+    /// points.
     pub const PAPER: ObstacleBox = ObstacleBox {
-        center_mm: [300.0, 0.0, 1350.0],
-        size_mm: [150.0, 150.0, 150.0],
+        center_mm: [175.0, 0.0, 1450.0],
+        size_mm: [150.0, 350.0, 150.0],
     };
 
     /// The `--set` assignment that puts this box (alone) in a scenario.
@@ -214,7 +216,7 @@ mod tests {
         let a = ObstacleBox::PAPER.assignment();
         let (path, value) = crate::scenario::overrides::parse_assignment(&a).unwrap();
         assert_eq!(path, vec!["obstacles".to_owned()]);
-        assert_eq!(value[0]["size_mm"][2], serde_json::json!(150.0));
+        assert_eq!(value[0]["size_mm"][1], serde_json::json!(350.0));
         assert_eq!(weights_tag([0.0, 1.0, 0.0]), "w010");
         assert_eq!(weights_tag([0.5, 1.0, 0.0]), "w0.5_1_0");
     }
