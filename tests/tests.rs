@@ -3,6 +3,7 @@
 mod bt_differential;
 mod engine_cli;
 mod experiment;
+mod lift;
 mod plugins;
 mod run_sim;
 mod run_ur3e;
@@ -10,4 +11,3 @@ mod scenario_runner;
 mod support;
 mod tree_files;
 mod validation;
-mod lift_support;

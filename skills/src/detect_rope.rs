@@ -1,6 +1,8 @@
 //! DetectRope — the pulling rope from the scene camera (paper §IV-A, SPEC §4.1).
 
-use hoist_engine::{CustomPortType, NodeError, NodeStatus, PortDef, SyncAction, TickCtx, TickResult};
+use hoist_engine::{
+    CustomPortType, NodeError, NodeStatus, PortDef, SyncAction, TickCtx, TickResult,
+};
 
 use crate::perception::{DetectedRope, RopeFitParams, fit_rope};
 use crate::pulling::node_support::{Seeds, skill_context};
@@ -33,7 +35,8 @@ pub struct DetectRope {
 impl DetectRope {
     pub fn ports() -> Vec<PortDef> {
         vec![
-            PortDef::output::<DetectedRope>("rope").doc("the detected rope, elements top-most first"),
+            PortDef::output::<DetectedRope>("rope")
+                .doc("the detected rope, elements top-most first"),
             PortDef::input::<f64>("element_mm")
                 .default("10")
                 .doc("length of one cylinder element (mm)"),
@@ -50,7 +53,7 @@ impl SyncAction for DetectRope {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let element: f64 = t.get_input("element_mm")?;
         let noise: f64 = t.get_input("noise_mm")?;
         let cloud = {

@@ -96,7 +96,8 @@ impl StatefulAction for Pull {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err((e, memory)) => {
+            Err(failed) => {
+                let (e, memory) = *failed;
                 write_memory(t, memory)?;
                 t.fail_with(e.to_string())
             }
@@ -105,7 +106,9 @@ impl StatefulAction for Pull {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("Pull polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "Pull polled without an action",
+            ));
         };
         let outcome = r.poll();
         if matches!(outcome, Ok(Progress::Running)) {

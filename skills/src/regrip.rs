@@ -37,7 +37,8 @@ pub struct Regrip {
 
 impl Regrip {
     pub fn ports() -> Vec<PortDef> {
-        let mut p = vec![PortDef::input::<String>("arm").doc("the arm that regrips: left or right")];
+        let mut p =
+            vec![PortDef::input::<String>("arm").doc("the arm that regrips: left or right")];
         p.extend(common_ports());
         p
     }
@@ -54,7 +55,8 @@ impl StatefulAction for Regrip {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err((e, memory)) => {
+            Err(failed) => {
+                let (e, memory) = *failed;
                 write_memory(t, memory)?;
                 t.fail_with(e.to_string())
             }
@@ -63,7 +65,9 @@ impl StatefulAction for Regrip {
 
     fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new("Regrip polled without an action"));
+            return Err(hoist_engine::NodeError::new(
+                "Regrip polled without an action",
+            ));
         };
         match r.poll() {
             Ok(Progress::Running) => Ok(NodeStatus::Running),
