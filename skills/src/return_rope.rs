@@ -183,7 +183,7 @@ impl StatefulAction for ReturnRope {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let speed: f64 = t.get_input("stroke_speed_mm_s")?;
         if !(speed > 0.0 && speed <= 250.0) {
             return Err(NodeError::new(format!(

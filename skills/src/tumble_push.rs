@@ -464,7 +464,7 @@ impl StatefulAction for TumblePush {
         let seed = self
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next();
+            .next_seed();
         let tilt_deg: f64 = t.get_input("tilt_deg")?;
         let pusher: String = t.get_input("pushing_arm")?;
         let pusher: ArmId = pusher
