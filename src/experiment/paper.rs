@@ -115,9 +115,8 @@ mod tests {
         for s in &p.table2 {
             assert_eq!(s.plates.len(), 3, "{:?}", s.weights);
             let n = 2.0 * s.plates.len() as f64;
-            let mean = |f: &dyn Fn(&PaperCell) -> [f64; 2]| {
-                s.plates.values().flat_map(|c| f(c)).sum::<f64>() / n
-            };
+            let mean =
+                |f: &dyn Fn(&PaperCell) -> [f64; 2]| s.plates.values().flat_map(f).sum::<f64>() / n;
             let actions = mean(&|c| c.actions.map(f64::from));
             let dist = mean(&|c| c.avg_distance_mm);
             let force = mean(&|c| c.avg_force_n);
