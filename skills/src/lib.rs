@@ -20,8 +20,8 @@ pub mod detect_rope;
 pub mod predict_angle;
 pub mod pull;
 pub mod regrip;
-pub mod score_goals;
 pub mod return_rope;
+pub mod score_goals;
 pub mod switch_arm;
 pub mod tumble_push;
 

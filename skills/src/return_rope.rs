@@ -103,7 +103,9 @@ impl Run {
                 self.record.strokes += 1;
                 steps.push(s.step);
             }
-            Err(e) => tracing::debug!(target: "hoist_skills", "ReturnRope: {e}; handing over first"),
+            Err(e) => {
+                tracing::debug!(target: "hoist_skills", "ReturnRope: {e}; handing over first")
+            }
         }
         let hand = Point3::from(
             ctx.robot
@@ -114,7 +116,13 @@ impl Run {
         let mut last = String::new();
         let mut taken = false;
         for d in [0.35, 0.30, 0.25, 0.20, 0.15] {
-            match take_over(&after, holder.other(), &(hand - Vector3::z() * d), &Vector3::z(), &self.hands) {
+            match take_over(
+                &after,
+                holder.other(),
+                &(hand - Vector3::z() * d),
+                &Vector3::z(),
+                &self.hands,
+            ) {
                 Ok(t) => {
                     steps.extend(t.steps);
                     taken = true;
@@ -156,7 +164,12 @@ impl Run {
     }
 
     fn finish(&mut self) {
-        self.record.end_s = self.ctx.backend.lock().unwrap_or_else(|e| e.into_inner()).now_s();
+        self.record.end_s = self
+            .ctx
+            .backend
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .now_s();
         let mut log = self.ctx.log.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(v) = log.tumble.take() {
             match serde_json::from_value::<TumbleRecord>(v.clone()) {
@@ -192,7 +205,11 @@ impl StatefulAction for ReturnRope {
         }
         let max_strokes: i64 = t.get_input("max_strokes")?;
         let tilt: f64 = t.get_input("tilt_deg")?;
-        let start_s = ctx.backend.lock().unwrap_or_else(|e| e.into_inner()).now_s();
+        let start_s = ctx
+            .backend
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .now_s();
         self.run = Some(Run {
             ctx,
             exec: None,

@@ -116,7 +116,10 @@ fn lock(ctx: &SkillContext) -> std::sync::MutexGuard<'_, dyn Backend + 'static> 
 impl Run {
     /// The holder is whichever arm holds the rope; if both do, the arm that does not push.
     fn holder_now(&self, m: &Measured) -> Result<ArmId, String> {
-        match (m.holds[self.pusher.index()], m.holds[self.pusher.other().index()]) {
+        match (
+            m.holds[self.pusher.index()],
+            m.holds[self.pusher.other().index()],
+        ) {
             (_, true) => Ok(self.pusher.other()),
             (true, false) => Ok(self.pusher),
             (false, false) => Err("no gripper holds the rope".into()),
@@ -225,8 +228,21 @@ impl Run {
         let pre = ik_free_sorted(&closed, self.pusher, &pre_pose, &first)
             .into_iter()
             .next()
-            .ok_or_else(|| format!("the {} arm cannot reach the pose behind the first pushing point", self.pusher))?;
-        let (onto, covered) = line_path(&closed, self.pusher, &pre, &pre_pose, &press, PRE_PUSH_M - 0.004, 0.01);
+            .ok_or_else(|| {
+                format!(
+                    "the {} arm cannot reach the pose behind the first pushing point",
+                    self.pusher
+                )
+            })?;
+        let (onto, covered) = line_path(
+            &closed,
+            self.pusher,
+            &pre,
+            &pre_pose,
+            &press,
+            PRE_PUSH_M - 0.004,
+            0.01,
+        );
         if covered < PRE_PUSH_M - 0.0041 {
             return Err(format!(
                 "the {} arm cannot move straight onto the first pushing point",
@@ -240,8 +256,14 @@ impl Run {
             time_limit_s: Some(2.0),
             ..RrtConfig::default()
         };
-        let path = rrt_connect(&closed, self.pusher, &m.q[self.pusher.index()], &pre, &config)
-            .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
+        let path = rrt_connect(
+            &closed,
+            self.pusher,
+            &m.q[self.pusher.index()],
+            &pre,
+            &config,
+        )
+        .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
         let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
         let press_in = timed(&at_speed(&onto, 0.01, 0.03), 1.0)?;
         self.ready = Some((plan, push_traj, rope_traj, taken));
@@ -278,11 +300,18 @@ impl Run {
         hands: &HandSettings,
     ) -> Result<Phase, String> {
         if self.hand_overs >= MAX_HAND_OVERS {
-            return Err(format!("no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"));
+            return Err(format!(
+                "no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"
+            ));
         }
         self.hand_overs += 1;
         let holder = taker.other();
-        let hand = Point3::from(sc.robot().tcp_pose(holder, sc.joints(holder)).translation.vector);
+        let hand = Point3::from(
+            sc.robot()
+                .tcp_pose(holder, sc.joints(holder))
+                .translation
+                .vector,
+        );
         let up = (guide - hand).normalize();
         let mut last = String::new();
         for d in [0.35, 0.30, 0.25, 0.20, 0.15, 0.10] {
@@ -333,8 +362,16 @@ impl Run {
         let ctx = self.ctx.clone();
         let mut be = lock(&ctx);
         let rec = self.record.as_mut().ok_or("push not started")?;
-        let push_f = be.wrench(self.pusher).map_err(|e| e.to_string())?.force.norm();
-        let hand_f = be.wrench(self.holder).map_err(|e| e.to_string())?.force.norm();
+        let push_f = be
+            .wrench(self.pusher)
+            .map_err(|e| e.to_string())?
+            .force
+            .norm();
+        let hand_f = be
+            .wrench(self.holder)
+            .map_err(|e| e.to_string())?
+            .force
+            .norm();
         rec.measured_max_push_force_n = rec.measured_max_push_force_n.max(push_f);
         rec.measured_max_hand_force_n = rec.measured_max_hand_force_n.max(hand_f);
         let limit = rec.plan.settings.push_force_max;
@@ -362,14 +399,19 @@ impl Run {
             .object_detected
         {
             stop(&mut *be);
-            return Err(format!("the rope slipped out of the {} gripper during the push", self.holder));
+            return Err(format!(
+                "the rope slipped out of the {} gripper during the push",
+                self.holder
+            ));
         }
         let mut done = true;
         for arm in [self.pusher, self.holder] {
             match be.motion_state(arm).map_err(|e| e.to_string())? {
                 MotionState::Running { .. } | MotionState::Idle => done = false,
                 MotionState::Succeeded => {}
-                MotionState::Halted => return Err(format!("the {arm} arm was halted during the push")),
+                MotionState::Halted => {
+                    return Err(format!("the {arm} arm was halted during the push"));
+                }
                 MotionState::Failed { reason } => {
                     stop(&mut *be);
                     return Err(format!("the {arm} arm's push motion failed: {reason}"));
@@ -393,9 +435,20 @@ impl Run {
         sc.set_plate(None);
         let q = m.q[self.pusher.index()];
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
-        let (off, covered) = line_path(&sc, self.pusher, &q, &pose, &(pose.rotation * -Vector3::z()), 0.10, 0.01);
+        let (off, covered) = line_path(
+            &sc,
+            self.pusher,
+            &q,
+            &pose,
+            &(pose.rotation * -Vector3::z()),
+            0.10,
+            0.01,
+        );
         if covered < 0.02 {
-            return Err(format!("the {} fingertip cannot back off the plate", self.pusher));
+            return Err(format!(
+                "the {} fingertip cannot back off the plate",
+                self.pusher
+            ));
         }
         let away = timed(&at_speed(&off, 0.01, 0.05), 1.0)?;
         Ok(Phase::Retreat(Executor::new(
@@ -414,7 +467,11 @@ impl Run {
         if let Some(rec) = &self.record
             && let Ok(v) = serde_json::to_value(rec)
         {
-            self.ctx.log.lock().unwrap_or_else(|e| e.into_inner()).tumble = Some(v);
+            self.ctx
+                .log
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .tumble = Some(v);
         }
     }
 
@@ -513,10 +570,7 @@ impl StatefulAction for TumblePush {
             Ok(true) => {
                 let mut run = self.run.take().expect("checked above");
                 run.write_record();
-                let end = run
-                    .record
-                    .as_ref()
-                    .map_or(0.0, |r| r.planned_end_tilt_deg);
+                let end = run.record.as_ref().map_or(0.0, |r| r.planned_end_tilt_deg);
                 if let Some(r) = &run.record {
                     tracing::info!(
                         target: "hoist_skills",

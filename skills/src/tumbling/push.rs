@@ -94,13 +94,17 @@ pub fn orientations(press: &Vector3<f64>, edge: &Vector3<f64>) -> Vec<UnitQuater
             &[*edge, -edge, tangent, -tangent]
         };
         for axis in axes {
-            let z = Rotation3::from_axis_angle(&Unit::new_normalize(*axis), tilt.to_radians()) * press;
+            let z =
+                Rotation3::from_axis_angle(&Unit::new_normalize(*axis), tilt.to_radians()) * press;
             let x0 = z
                 .cross(edge)
                 .try_normalize(1e-6)
                 .unwrap_or_else(|| z.cross(&Vector3::z()).normalize());
             for k in 0..12 {
-                let roll = Rotation3::from_axis_angle(&Unit::new_normalize(z), k as f64 * 30f64.to_radians());
+                let roll = Rotation3::from_axis_angle(
+                    &Unit::new_normalize(z),
+                    k as f64 * 30f64.to_radians(),
+                );
                 let x = roll * x0;
                 let y = z.cross(&x);
                 out.push(UnitQuaternion::from_rotation_matrix(
@@ -169,7 +173,9 @@ impl PushReach {
         for rot in orientations(&c.press_direction, &edge) {
             // Checked with the tip just short of the face, so that any contact is a collision
             // (one boolean query); the push itself presses PRESS_DEPTH in, pads only.
-            let tcp = self.tip.tcp_for(&rot, &point, &c.press_direction, -CHECK_GAP);
+            let tcp = self
+                .tip
+                .tcp_for(&rot, &point, &c.press_direction, -CHECK_GAP);
             for s in self.scene.robot().ik_tcp(self.arm, &tcp).iter() {
                 let q = wrap_near(&s.q, &self.seed);
                 if within_limits(&q, 0.0) && !self.scene.collides(self.arm, &q) {
@@ -207,7 +213,10 @@ impl PushReach {
                 })
                 .ok_or_else(|| format!("no configuration for instant {}", p.step))?;
             let q = wrap_near(&best.q, &prev);
-            keys.push(PushPose { q, in_plate: best.in_plate });
+            keys.push(PushPose {
+                q,
+                in_plate: best.in_plate,
+            });
             prev = q;
         }
         let dt = plan.settings.dt;
@@ -232,8 +241,14 @@ impl PushReach {
             }
         };
         let p0 = &plan.instants[0];
-        let q0 = at(p0.tilt, p0.face_u, &keys[0].in_plate, depth(p0.rope), &keys[0].q)
-            .unwrap_or(keys[0].q);
+        let q0 = at(
+            p0.tilt,
+            p0.face_u,
+            &keys[0].in_plate,
+            depth(p0.rope),
+            &keys[0].q,
+        )
+        .unwrap_or(keys[0].q);
         let mut out = vec![(0.0, q0)];
         for i in 1..plan.instants.len() {
             let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
@@ -289,9 +304,15 @@ pub fn resample(profile: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
     (0..=n)
         .map(|k| {
             let t = (k as f64 * period).min(end);
-            let i = profile.partition_point(|p| p.0 <= t).clamp(1, profile.len() - 1);
+            let i = profile
+                .partition_point(|p| p.0 <= t)
+                .clamp(1, profile.len() - 1);
             let (a, b) = (profile[i - 1], profile[i]);
-            let s = if b.0 > a.0 { (t - a.0) / (b.0 - a.0) } else { 1.0 };
+            let s = if b.0 > a.0 {
+                (t - a.0) / (b.0 - a.0)
+            } else {
+                1.0
+            };
             (t, a.1 + s.clamp(0.0, 1.0) * (b.1 - a.1))
         })
         .collect()

@@ -48,11 +48,17 @@ impl Default for HandSettings {
 /// rope from 16 directions, the rope across the pads (along the tool's y), both ways round.
 pub fn rope_grasps(point: &Point3<f64>, axis: &Vector3<f64>) -> Vec<Isometry3<f64>> {
     let y0 = axis.normalize();
-    let side = if y0.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let side = if y0.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let z0 = y0.cross(&side).normalize();
     let mut out = Vec::new();
     for k in 0..16 {
-        let z = Rotation3::from_axis_angle(&Unit::new_normalize(y0), k as f64 * 22.5f64.to_radians()) * z0;
+        let z =
+            Rotation3::from_axis_angle(&Unit::new_normalize(y0), k as f64 * 22.5f64.to_radians())
+                * z0;
         for y in [y0, -y0] {
             let x = y.cross(&z);
             out.push(Isometry3::from_parts(
