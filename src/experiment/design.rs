@@ -216,7 +216,7 @@ mod tests {
         let a = ObstacleBox::PAPER.assignment();
         let (path, value) = crate::scenario::overrides::parse_assignment(&a).unwrap();
         assert_eq!(path, vec!["obstacles".to_owned()]);
-        assert_eq!(value[0]["size_mm"][1], serde_json::json!(350.0));
+        assert_eq!(value[0]["size_mm"][1].as_f64(), Some(350.0));
         assert_eq!(weights_tag([0.0, 1.0, 0.0]), "w010");
         assert_eq!(weights_tag([0.5, 1.0, 0.0]), "w0.5_1_0");
     }
