@@ -98,7 +98,15 @@ pub fn take_over(
     let mut open_scene = scene.clone();
     open_scene.set_gripper_width(taker, OPEN_WIDTH);
     let mut tried = 0;
-    for grasp in rope_grasps(point, axis) {
+    // Approaching from the robot's side (+x) first: backing off then moves the hand toward the
+    // robot, away from the plate.
+    let mut grasps = rope_grasps(point, axis);
+    grasps.sort_by(|a, b| {
+        let ax = (a.rotation * Vector3::z()).x;
+        let bx = (b.rotation * Vector3::z()).x;
+        bx.total_cmp(&ax)
+    });
+    for grasp in grasps {
         let back = grasp * Translation3::new(0.0, 0.0, -s.approach);
         for q_pre in ik_free_sorted(&open_scene, taker, &back, &q_taker) {
             tried += 1;
@@ -130,18 +138,14 @@ pub fn take_over(
             held.set_joints(taker, q_grasp);
             held.set_gripper_width(holder, OPEN_WIDTH);
             let h_pose = robot.tcp_pose(holder, &q_holder);
-            let (off, off_len) = line_path(
-                &held,
-                holder,
-                &q_holder,
-                &h_pose,
-                &(h_pose.rotation * -Vector3::z()),
-                0.10,
-                0.01,
-            );
-            if off_len < 0.05 {
+            // Back along its approach axis, else toward the robot, else down.
+            let off = [h_pose.rotation * -Vector3::z(), -Vector3::x(), -Vector3::z()]
+                .iter()
+                .map(|d| line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01))
+                .find(|(_, len)| *len >= 0.05);
+            let Some((off, _)) = off else {
                 continue;
-            }
+            };
             let config = RrtConfig {
                 seed: s.seed,
                 time_limit_s: Some(0.5),
@@ -227,7 +231,13 @@ pub fn stroke(
     let hand = Point3::from(pose.translation.vector);
     let toward = (guide - hand).normalize();
     let dir = if feed { toward } else { -toward };
-    let (path, length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    let (mut path, mut length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    if length < s.max_stroke - 1e-6 && path.len() > 9 {
+        // Stopped by the arm's reach: end 80 mm short of it, so that the hand can still back
+        // off the rope at the hand-over.
+        path.truncate(path.len() - 8);
+        length -= 0.08;
+    }
     if length < s.min_stroke {
         return Err(format!(
             "the {arm} arm can move the rope only {:.0} mm {} the guide sheave from its grasp",
