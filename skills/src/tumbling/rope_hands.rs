@@ -139,10 +139,14 @@ pub fn take_over(
             held.set_gripper_width(holder, OPEN_WIDTH);
             let h_pose = robot.tcp_pose(holder, &q_holder);
             // Back along its approach axis, else toward the robot, else down.
-            let off = [h_pose.rotation * -Vector3::z(), -Vector3::x(), -Vector3::z()]
-                .iter()
-                .map(|d| line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01))
-                .find(|(_, len)| *len >= 0.05);
+            let off = [
+                h_pose.rotation * -Vector3::z(),
+                -Vector3::x(),
+                -Vector3::z(),
+            ]
+            .iter()
+            .map(|d| line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01))
+            .find(|(_, len)| *len >= 0.05);
             let Some((off, _)) = off else {
                 continue;
             };
