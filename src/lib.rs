@@ -8,6 +8,7 @@
 pub mod cli;
 pub mod commands;
 pub mod exit;
+pub mod experiment;
 pub mod plots;
 #[cfg(feature = "rerun")]
 pub mod record;

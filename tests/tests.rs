@@ -2,6 +2,7 @@
 
 mod bt_differential;
 mod engine_cli;
+mod experiment;
 mod lift;
 mod plugins;
 mod record;
