@@ -88,6 +88,7 @@ fn run_one(settings: &RunSettings, spec: &RunSpec) -> RunRecord {
         plugins: settings.plugins.clone(),
         trace: None,
         report: Some(report_file.clone()),
+        record: None,
         quiet: true,
     };
     let result = execute(&req);
