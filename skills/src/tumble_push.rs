@@ -212,6 +212,10 @@ impl Run {
         let (mut plan, push) = attempt.expect("at least one offset")?;
         // Every attempt counts: force problems, sequences and the lazy kinematic checks.
         plan.planning_s = clock.elapsed().as_secs_f64();
+        if ctx.viz.is_attached() {
+            ctx.viz
+                .push_plan(&crate::viz::PushPlanView::from_plan(&plan, self.pusher));
+        }
         let falls = f64::from(ctx.robot.layout().falls);
         let profile = resample(&rope_profile(&plan, falls, LOOSEN_M), 0.1);
         let taken = profile.iter().map(|p| p.1).fold(0.0, f64::max);

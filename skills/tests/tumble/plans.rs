@@ -432,3 +432,42 @@ fn plans_do_not_depend_on_the_worker_count() {
     assert_eq!(errors[0], errors[1]);
     assert!(errors[0].contains("step 0"), "{}", errors[0]);
 }
+
+#[test]
+fn the_plan_sink_sees_every_instant_with_world_forces_that_balance_the_push() {
+    use hoist_robot::ArmId;
+    use hoist_skills::viz::PushPlanView;
+    let plan = base_plan("plywood");
+    let view = PushPlanView::from_plan(plan, ArmId::Left);
+    assert_eq!(view.arm, Some(ArmId::Left));
+    assert_eq!(view.steps.len(), plan.instants.len());
+    let pin = plan.site.to_world(&plan.site.pin_plane());
+    for (step, instant) in view.steps.iter().zip(&plan.instants) {
+        assert!((step.contact - instant.point_world).norm() < 1e-12);
+        assert!((step.tilt_deg - instant.tilt.to_degrees()).abs() < 1e-9);
+        let force = |name: &str| step.forces.iter().find(|f| f.name == name);
+        let f1 = force("F1").expect("the fingertip force");
+        assert!((f1.at - instant.point_world).norm() < 1e-12);
+        // The world arrow is the planner's force, not a re-scaled one.
+        assert!((f1.force.norm() - instant.held.f1.norm()).abs() < 1e-9);
+        if instant.held.f1.norm() > 1e-6 {
+            // The fingertip presses into the plate.
+            assert!(f1.force.dot(&instant.press_direction) > 0.0, "{step:?}");
+        }
+        // Forces lie in the tumbling plane's world directions: the sum of all the arrows is
+        // the planner's balance against gravity (the weight is the only force not drawn).
+        let sum: Vector3<f64> = step.forces.iter().map(|f| f.force).sum();
+        let weight = plan.plate.weight(9.81);
+        assert!(
+            (sum - Vector3::new(0.0, 0.0, weight)).norm() < 1e-3 * weight,
+            "{sum:?} vs weight {weight}"
+        );
+        let t = force("T").expect("the rope");
+        if t.force.norm() > 1e-6 {
+            assert!(
+                t.force.dot(&(pin - t.at)) > 0.0,
+                "the rope pulls toward the pin"
+            );
+        }
+    }
+}
