@@ -4,8 +4,8 @@ use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
 use nalgebra::Point3;
 
 use crate::context::{PullKind, PullRecord};
-use crate::pulling::node_support::{Seeds, arm_input, fail, skill_context};
-use crate::pulling::running::{Inputs, Running, common_ports, start, write_memory};
+use crate::pulling::node_support::{Seeds, fail};
+use crate::pulling::running::{Running, common_ports, start_node, write_memory};
 use crate::pulling::{Mode, Progress, PullStep};
 
 /// Pull: pulls the rope with `arm` from the initial pulling pose to the goal of the first of
@@ -94,20 +94,12 @@ fn record(r: &mut Running) -> Option<PullRecord> {
 
 impl StatefulAction for Pull {
     fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let ctx = skill_context(t)?;
-        let seeds = self.seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
-        let arm = arm_input(t, "arm")?;
-        let inputs = Inputs::read(t, &ctx)?;
-        match start(ctx, arm, Mode::Pull, inputs, seeds) {
+        match start_node(t, &mut self.seeds, "arm", Mode::Pull) {
             Ok(r) => {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err(failed) => {
-                let (e, memory) = *failed;
-                write_memory(t, memory)?;
-                t.fail_with(e.to_string())
-            }
+            Err(result) => result,
         }
     }
 

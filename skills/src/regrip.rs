@@ -4,8 +4,8 @@
 use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
 
 use crate::context::{PullKind, PullRecord};
-use crate::pulling::node_support::{Seeds, arm_input, fail, skill_context};
-use crate::pulling::running::{Inputs, Running, common_ports, start, write_memory};
+use crate::pulling::node_support::{Seeds, fail};
+use crate::pulling::running::{Running, common_ports, start_node, write_memory};
 use crate::pulling::{Mode, Progress};
 
 /// Regrip: when no init-goal pair works, `arm` opens, moves to the initial pulling pose of
@@ -46,20 +46,12 @@ impl Regrip {
 
 impl StatefulAction for Regrip {
     fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let ctx = skill_context(t)?;
-        let seeds = self.seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
-        let arm = arm_input(t, "arm")?;
-        let inputs = Inputs::read(t, &ctx)?;
-        match start(ctx, arm, Mode::Regrip, inputs, seeds) {
+        match start_node(t, &mut self.seeds, "arm", Mode::Regrip) {
             Ok(r) => {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err(failed) => {
-                let (e, memory) = *failed;
-                write_memory(t, memory)?;
-                t.fail_with(e.to_string())
-            }
+            Err(result) => result,
         }
     }
 

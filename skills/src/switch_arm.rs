@@ -2,8 +2,8 @@
 
 use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
 
-use crate::pulling::node_support::{Seeds, arm_input, fail, skill_context};
-use crate::pulling::running::{Inputs, Running, common_ports, start, write_memory};
+use crate::pulling::node_support::{Seeds, fail};
+use crate::pulling::running::{Running, common_ports, start_node, write_memory};
 use crate::pulling::{Mode, Progress};
 
 /// SwitchArm: makes `to` the only arm holding the rope, at the initial pulling pose of the first
@@ -42,20 +42,12 @@ impl SwitchArm {
 
 impl StatefulAction for SwitchArm {
     fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let ctx = skill_context(t)?;
-        let seeds = self.seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
-        let arm = arm_input(t, "to")?;
-        let inputs = Inputs::read(t, &ctx)?;
-        match start(ctx, arm, Mode::HandOver, inputs, seeds) {
+        match start_node(t, &mut self.seeds, "to", Mode::HandOver) {
             Ok(r) => {
                 self.running = Some(r);
                 self.on_running(t)
             }
-            Err(failed) => {
-                let (e, memory) = *failed;
-                write_memory(t, memory)?;
-                t.fail_with(e.to_string())
-            }
+            Err(result) => result,
         }
     }
 

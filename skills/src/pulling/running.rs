@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use hoist_engine::{NodeError, PortDef, PortError, TickCtx};
+use hoist_engine::{NodeError, PortDef, PortError, TickCtx, TickResult};
 use hoist_robot::ArmId;
 
 use super::action::{ActionInput, ActionPlan, ActionSettings, Mode, plan_action};
@@ -11,7 +11,7 @@ use super::error::PullingError;
 use super::exec::{Executor, Progress};
 use super::init_goal::InitGoalPairs;
 use super::memory::LiftMemory;
-use super::node_support::{Seeds, with_backend};
+use super::node_support::{Seeds, arm_input, skill_context, with_backend};
 use super::prediction::TiltPrediction;
 use super::world::measure;
 use crate::context::SkillContext;
@@ -194,4 +194,25 @@ pub fn write_memory(t: &mut TickCtx<'_>, memory: Option<LiftMemory>) -> Result<(
         t.set_output("memory", m)?;
     }
     Ok(())
+}
+
+/// The start Pull, Regrip and SwitchArm share: the skill context, the arm named by the port
+/// `arm_port`, the common inputs, then the action's plan. `Err(result)` is what the node
+/// returns when it cannot start: the planner's failure (the memory it updated written back,
+/// the reason as FAILURE) or a port or context error.
+pub fn start_node(
+    t: &mut TickCtx<'_>,
+    seeds: &mut Option<Seeds>,
+    arm_port: &str,
+    mode: Mode,
+) -> Result<Running, TickResult> {
+    let ctx = skill_context(t).map_err(Err)?;
+    let seeds = seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
+    let arm = arm_input(t, arm_port).map_err(Err)?;
+    let inputs = Inputs::read(t, &ctx).map_err(Err)?;
+    start(ctx, arm, mode, inputs, seeds).map_err(|failed| {
+        let (e, memory) = *failed;
+        write_memory(t, memory)?;
+        t.fail_with(e.to_string())
+    })
 }
