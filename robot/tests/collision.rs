@@ -236,12 +236,26 @@ fn margin_turns_near_misses_into_collisions() {
     assert!(s.check(ArmId::Left, &q).is_err());
 }
 
+/// Found by the property test below: f32 GJK called this forearm–gripper pair touching while
+/// its own distance query said 8 mm; sampling the cylinder's surface gives 6.5 mm. The scene
+/// queries in f64, where check, clearance and the sampled truth agree.
+#[test]
+fn forearm_near_gripper_base_agrees_with_clearance() {
+    let s: &PlanningScene = &SCENE;
+    let q = [0.0, 0.0, 0.0, 0.333_066_75, -1.091_495_02, -0.308_132_45];
+    let c = s.clearance(ArmId::Left, &q);
+    assert!((0.0005..0.003).contains(&c.distance), "nearest pair {c:?}");
+    assert_eq!(s.collisions(ArmId::Left, &q), vec![]);
+    let close = s.clearance_to(ArmId::Left, &q, &[BodyKind::SelfCollision]);
+    assert_eq!(&*close.link, "left_forearm_link");
+}
+
 fn any_joints() -> impl Strategy<Value = Joints> {
     proptest::array::uniform6(-3.2f64..3.2)
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::common::proptest_config(300))]
 
     /// The boolean check and the distance query are two parry paths: they must agree.
     #[test]

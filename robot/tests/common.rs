@@ -4,6 +4,7 @@ use std::sync::{Arc, OnceLock};
 
 use hoist_robot::{Layout, Robot};
 use nalgebra::Isometry3;
+use proptest::test_runner::{Config, RngSeed};
 
 /// The shipped robot in the default layout, loaded once.
 pub fn robot() -> Arc<Robot> {
@@ -19,4 +20,20 @@ pub fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
         (a.translation.vector - b.translation.vector).norm(),
         a.rotation.angle_to(&b.rotation),
     )
+}
+
+/// Property-test settings: `cases` cases from a fixed seed, so CI runs the same cases every time
+/// (`HOIST_PROPTEST_SEED` explores others locally), and no regression files written into the
+/// source tree — a case found this way becomes a named test.
+pub fn proptest_config(cases: u32) -> Config {
+    let seed = std::env::var("HOIST_PROPTEST_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0x5eed);
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        ..Config::default()
+    }
 }

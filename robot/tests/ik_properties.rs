@@ -19,7 +19,7 @@ fn joints() -> impl Strategy<Value = [f64; 6]> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(crate::common::proptest_config(2000))]
 
     #[test]
     fn fk_of_ik_is_identity(q in joints()) {

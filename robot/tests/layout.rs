@@ -4,7 +4,7 @@
 use hoist_robot::collision::{parry_shape, to_parry};
 use hoist_robot::{ArmId, Layout};
 use nalgebra::{Point3, Vector3};
-use parry3d::query::Ray;
+use parry3d_f64::query::Ray;
 
 use crate::common::robot;
 
@@ -21,11 +21,11 @@ fn visible(layout: &Layout, p: &Point3<f64>) -> Result<(), String> {
     let robot = robot();
     let dir = p - cam.position;
     let dist = dir.norm();
-    let o = cam.position.coords.cast::<f32>();
-    let d = (dir / dist).cast::<f32>();
+    let o = cam.position.coords;
+    let d = dir / dist;
     let ray = Ray::new(
-        parry3d::math::Vector::new(o.x, o.y, o.z),
-        parry3d::math::Vector::new(d.x, d.y, d.z),
+        parry3d_f64::math::Vector::new(o.x, o.y, o.z),
+        parry3d_f64::math::Vector::new(d.x, d.y, d.z),
     );
     let mut shapes: Vec<(String, hoist_robot::CollisionShape)> = robot
         .frame_shapes()
@@ -48,8 +48,7 @@ fn visible(layout: &Layout, p: &Point3<f64>) -> Result<(), String> {
     }
     for (name, s) in shapes {
         let (shape, fix) = parry_shape(&s.primitive);
-        if let Some(t) = shape.cast_ray(&to_parry(&(s.local * fix)), &ray, dist as f32 - 0.01, true)
-        {
+        if let Some(t) = shape.cast_ray(&to_parry(&(s.local * fix)), &ray, dist - 0.01, true) {
             return Err(format!("{p:?} is hidden by {name} at {t:.3} m"));
         }
     }

@@ -332,7 +332,7 @@ fn assert_speeds_within_limits(traj: &hoist_robot::JointTrajectory, scale: f64) 
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(crate::common::proptest_config(64))]
 
     #[test]
     fn timed_paths_respect_speed_limits_and_pass_their_waypoints(

@@ -1,14 +1,14 @@
-//! The one boundary between hoist's nalgebra f64 poses and parry3d's glam f32 types.
+//! The one boundary between hoist's nalgebra f64 poses and parry3d's glam f64 types.
 
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
-use parry3d::math::Pose;
-use parry3d::shape::SharedShape;
+use parry3d_f64::math::Pose;
+use parry3d_f64::shape::SharedShape;
 
 use crate::model::Primitive;
 
 /// parry pose of a world (or any) pose.
 pub fn to_parry(iso: &Isometry3<f64>) -> Pose {
-    Pose::from(iso.cast::<f32>())
+    Pose::from(*iso)
 }
 
 /// A parry shape for `primitive`, and the pose of that shape in the primitive's frame: parry's
@@ -19,25 +19,21 @@ pub fn parry_shape(primitive: &Primitive) -> (SharedShape, Isometry3<f64>) {
         UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2),
     );
     match *primitive {
-        Primitive::Box { half_extents: h } => (
-            SharedShape::cuboid(h.x as f32, h.y as f32, h.z as f32),
-            Isometry3::identity(),
-        ),
+        Primitive::Box { half_extents: h } => {
+            (SharedShape::cuboid(h.x, h.y, h.z), Isometry3::identity())
+        }
         Primitive::Cylinder {
             radius,
             half_length,
-        } => (
-            SharedShape::cylinder(half_length as f32, radius as f32),
-            along_z,
-        ),
+        } => (SharedShape::cylinder(half_length, radius), along_z),
         Primitive::Capsule {
             radius,
             half_length,
         } => (
-            SharedShape::capsule_z(half_length as f32, radius as f32),
+            SharedShape::capsule_z(half_length, radius),
             Isometry3::identity(),
         ),
-        Primitive::Sphere { radius } => (SharedShape::ball(radius as f32), Isometry3::identity()),
+        Primitive::Sphere { radius } => (SharedShape::ball(radius), Isometry3::identity()),
     }
 }
 
@@ -55,7 +51,7 @@ mod tests {
         let aabb = shape.compute_aabb(&to_parry(&local));
         assert!((aabb.maxs.z - 0.5).abs() < 1e-6 && (aabb.maxs.y - 0.01).abs() < 1e-6);
         let p = to_parry(&Isometry3::translation(1.0, 2.0, 3.0));
-        let moved = p * parry3d::math::Vector::ZERO;
+        let moved = p * parry3d_f64::math::Vector::ZERO;
         let _ = Point3::new(moved.x, moved.y, moved.z);
         assert_eq!((moved.x, moved.y, moved.z), (1.0, 2.0, 3.0));
     }

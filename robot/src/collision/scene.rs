@@ -13,10 +13,10 @@
 use std::sync::Arc;
 
 use nalgebra::{Isometry3, Vector3};
-use parry3d::bounding_volume::{Aabb, BoundingVolume};
-use parry3d::math::Pose;
-use parry3d::query;
-use parry3d::shape::{Shape, SharedShape};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::Pose;
+use parry3d_f64::query;
+use parry3d_f64::shape::{Shape, SharedShape};
 
 use super::body::{Body, BodyKind, Clearance, Collision};
 use super::convert::{parry_shape, to_parry};
@@ -110,19 +110,9 @@ impl Extent {
         let c = pose.translation.vector;
         let lo = c - half - Vector3::repeat(margin);
         let hi = c + half + Vector3::repeat(margin);
-        // Rounded outward by an f32 ulp-ish amount so the f32 box still contains the shape.
-        let pad = 1e-6;
         Aabb::new(
-            parry3d::math::Vector::new(
-                (lo.x - pad) as f32,
-                (lo.y - pad) as f32,
-                (lo.z - pad) as f32,
-            ),
-            parry3d::math::Vector::new(
-                (hi.x + pad) as f32,
-                (hi.y + pad) as f32,
-                (hi.z + pad) as f32,
-            ),
+            parry3d_f64::math::Vector::new(lo.x, lo.y, lo.z),
+            parry3d_f64::math::Vector::new(hi.x, hi.y, hi.z),
         )
     }
 }
@@ -226,8 +216,8 @@ impl ArmGeometry {
         let angle = model
             .gripper()
             .angle_for_width(model.gripper().max_width() / 2.0);
-        let mut lo = vec![f32::INFINITY; pairs.len()];
-        let mut hi = vec![f32::NEG_INFINITY; pairs.len()];
+        let mut lo = vec![f64::INFINITY; pairs.len()];
+        let mut hi = vec![f64::NEG_INFINITY; pairs.len()];
         for _ in 0..SAMPLES {
             let q: Joints = std::array::from_fn(|j| {
                 let [a, b] = crate::ur3e::JOINT_LIMITS[j];
@@ -280,7 +270,7 @@ struct EnvObject {
 impl EnvObject {
     fn cuboid(body: Body, b: &SceneBox) -> EnvObject {
         let h = b.half_extents;
-        let shape = SharedShape::cuboid(h.x as f32, h.y as f32, h.z as f32);
+        let shape = SharedShape::cuboid(h.x, h.y, h.z);
         let pose = to_parry(&b.pose);
         EnvObject {
             aabb: shape.compute_aabb(&pose),
@@ -508,11 +498,11 @@ impl PlanningScene {
         };
         let mut consider =
             |a: usize, p2: &Pose, s2: &dyn Shape, aabb2: &Aabb, body: &dyn Fn() -> Body| {
-                if aabb_distance(&mine.aabbs[a], aabb2) as f64 >= best.distance {
+                if aabb_distance(&mine.aabbs[a], aabb2) >= best.distance {
                     return;
                 }
                 let d = query::distance(&mine.poses[a], geo.shapes[a].shape.as_ref(), p2, s2)
-                    .map_or(0.0, |d| d.distance) as f64;
+                    .map_or(0.0, |d| d.distance);
                 if d < best.distance {
                     best = Clearance {
                         distance: d,
@@ -596,7 +586,7 @@ impl PlanningScene {
             // An unsupported pair cannot happen with primitives; count it as a hit to be safe.
             query::intersection_test(p1, s1, p2, s2).map_or(true, |r| r.intersecting)
         } else {
-            query::distance(p1, s1, p2, s2).map_or(true, |d| (d.distance as f64) < self.margin)
+            query::distance(p1, s1, p2, s2).map_or(true, |d| d.distance < self.margin)
         }
     }
 
@@ -721,10 +711,10 @@ impl PlanningScene {
 }
 
 /// Lower bound of the distance between two AABBs (0 when they overlap).
-fn aabb_distance(a: &Aabb, b: &Aabb) -> f32 {
+fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
     let gap = (a.mins - b.maxs)
         .max(b.mins - a.maxs)
-        .max(parry3d::math::Vector::ZERO);
+        .max(parry3d_f64::math::Vector::ZERO);
     gap.length()
 }
 
