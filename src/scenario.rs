@@ -20,7 +20,7 @@
 //!           com: center | quarter | [u_mm, v_mm],  hook: top_left | top_right,
 //!           center_mm: [x, y]}       # default: hook edge as near under the pin as the flip allows
 //! pulley:  {falls: 4, pin_mm: [x,y,z], guide_mm: [x,y,z], efficiency: 0.95, guide_friction: 0.1,
-//!           rope_diameter_mm: 10, bridle_mm: <l_mm>, slack_mm: 0, hanging_mm: <to 100 mm above the table>}
+//!           rope_diameter_mm: 10, bridle_mm: <l_mm>, slack_mm: 0, hanging_mm: <to the table + 2000 coiled on it>}
 //! table:   {top_mm, x_mm: [min, max], y_mm: [min, max]}
 //! camera:  {noise_mm: 2, dropout: 0.01, position_mm, look_at_mm, fov_deg, width_px, height_px}
 //! obstacles: [{center_mm: [x,y,z], size_mm: [a,b,c]}]

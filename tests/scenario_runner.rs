@@ -1,6 +1,5 @@
 //! `hoist test`: scenario files with `expect:` are tests; one line per test, then
-//! `N passed, M failed`; exit 0 / 1 / 2. The shipped scenarios run through it too (`--ignored`:
-//! full plate flips take minutes in the dev profile).
+//! `N passed, M failed`; exit 0 / 1 / 2. The shipped scenarios run through it too.
 
 use crate::support::hoist;
 
@@ -85,8 +84,24 @@ fn bad_input_exits_2() {
     assert_eq!(out.lines().last(), Some("0 passed, 1 failed"));
 }
 
+/// The full flip (lift, push over, lower flat) of the plywood and acrylic boards, checked by
+/// their `expect:` sections: flipped as the simulator measures it, no rope drop, push and hand
+/// forces within 30 N.
 #[test]
-#[ignore = "full scenario runs: cargo test --release -- --ignored"]
+fn shipped_plywood_and_acrylic_boards_flip() {
+    let (code, out, err) = hoist(&[
+        "test",
+        "scenarios/plywood.yaml",
+        "scenarios/acrylic.yaml",
+        "--jobs",
+        "2",
+    ]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_eq!(out.lines().last(), Some("2 passed, 0 failed"), "{out}");
+}
+
+#[test]
+#[ignore = "the stainless box does not flip yet: its hand-over before the push finds no path (issue 6)"]
 fn shipped_scenarios_pass() {
     let (code, out, err) = hoist(&["test", "scenarios"]);
     assert_eq!(code, 0, "{out}{err}");

@@ -115,6 +115,11 @@ impl PlateSpec {
     }
 }
 
+/// Rope lying coiled on the table at the start beyond what hangs down to it (m), by default:
+/// lowering a flipped plate pays out more rope than lifting it took in, since its hook lands on
+/// the far side (2.5 m for the plywood board in the default layout).
+pub const DEFAULT_COILED_M: f64 = 2.0;
+
 /// The crane's rope and friction (SPEC §7 `pulley:`; pin, guide and falls are in the
 /// [`Layout`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -130,8 +135,8 @@ pub struct CraneSpec {
     pub bridle_len: Option<f64>,
     /// Extra falls length beyond just taut at the start (default 0: taut, unloaded).
     pub slack: f64,
-    /// Pulling rope hanging below the guide at the start (default: down to 100 mm above the
-    /// table).
+    /// Pulling rope below the guide at the start (default: down to the table, with
+    /// [`DEFAULT_COILED_M`] more lying on it).
     pub hanging: Option<f64>,
     /// Stiffness of the falls at the hook (default 5·10⁴ N/m: 0.6 mm stretch under a 30 N
     /// load; softer than real rope so the explicit coupling is stable at the physics step).

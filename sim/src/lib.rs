@@ -101,7 +101,8 @@ pub mod testing;
 pub mod world;
 
 pub use config::{
-    CameraSpec, Com, CraneSpec, HookCorner, Obstacle, PhysicsSpec, PlateSpec, SimConfig,
+    CameraSpec, Com, CraneSpec, DEFAULT_COILED_M, HookCorner, Obstacle, PhysicsSpec, PlateSpec,
+    SimConfig,
 };
 pub use error::SimError;
 pub use events::{SimEvent, Touched};

@@ -141,9 +141,9 @@ impl Sim {
             floor_z: cfg.layout.table.top_z,
         };
         let anchors = geometry.world_anchors(&world.plate_pose());
-        let hanging = c
-            .hanging
-            .unwrap_or(cfg.layout.guide_sheave.z - cfg.layout.table.top_z - 0.1);
+        let hanging = c.hanging.unwrap_or(
+            cfg.layout.guide_sheave.z - cfg.layout.table.top_z + crate::config::DEFAULT_COILED_M,
+        );
         let crane = Crane::new(params, &anchors, c.slack, hanging);
         let faults = cfg
             .faults

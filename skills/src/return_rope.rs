@@ -12,7 +12,7 @@ use crate::context::SkillContext;
 use crate::pulling::node_support::{Seeds, skill_context};
 use crate::pulling::{Executor, Progress, UNLOADED_N, measure, scene};
 use crate::tumble::{ReturnRecord, TumbleRecord};
-use crate::tumbling::rope_hands::{HandSettings, stroke, take_over};
+use crate::tumbling::rope_hands::{HandSettings, TakeOver, stroke, take_over, then_stroke};
 use crate::tumbling::tilt::measure_tilt;
 
 /// A measured tilt this close to 180° (deg) with an unloaded rope: the plate lies flipped.
@@ -113,23 +113,53 @@ impl Run {
                 .translation
                 .vector,
         );
+        // The taker grasps the tail below the holder: of the heights that plan, the one that
+        // leaves it the longest stroke, so the grasps do not creep down the arms' reach.
         let mut last = String::new();
-        let mut taken = false;
-        for d in [0.35, 0.30, 0.25, 0.20, 0.15] {
+        let mut best: Option<(f64, TakeOver)> = None;
+        for d in [0.40, 0.35, 0.30, 0.25, 0.20, 0.15] {
+            let then = then_stroke(guide, true, self.hands, holder.other());
+            let point = hand - Vector3::z() * d;
             match take_over(
                 &after,
                 holder.other(),
-                &(hand - Vector3::z() * d),
+                &point,
                 &Vector3::z(),
                 &self.hands,
+                Some(&then),
             ) {
-                Ok(t) => {
-                    steps.extend(t.steps);
-                    taken = true;
-                    break;
+                Ok(t)
+                    if best
+                        .as_ref()
+                        .is_none_or(|(_, b)| t.follow_stroke > b.follow_stroke) =>
+                {
+                    best = Some((d, t));
                 }
+                Ok(_) => {}
                 Err(e) => last = e,
             }
+            if best
+                .as_ref()
+                .is_some_and(|(_, b)| b.follow_stroke >= self.hands.max_stroke - 1e-6)
+            {
+                break;
+            }
+        }
+        let taken = best.is_some();
+        if let Some((d, t)) = best {
+            tracing::debug!(
+                target: "hoist_skills",
+                "ReturnRope: tilt {:.1}°, the {holder} arm's hand at ({:.0}, {:.0}, {:.0}) mm; the {} \
+                 arm takes the rope over {:.0} mm below it, leaving a {:.0} mm stroke",
+                tilt.to_degrees(),
+                hand.x * 1e3,
+                hand.y * 1e3,
+                hand.z * 1e3,
+                holder.other(),
+                d * 1e3,
+                t.follow_stroke * 1e3
+            );
+            steps.extend(t.steps);
         }
         if !taken && steps.is_empty() {
             return Err(format!(

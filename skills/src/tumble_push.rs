@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use hoist_engine::{NodeError, NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
 use hoist_robot::{
-    ArmId, Backend, GripperCommand, JointTrajectory, MotionState, RrtConfig, rrt_connect,
+    ArmId, Backend, GripperCommand, JointTrajectory, Joints, MotionState, RrtConfig, rrt_connect,
     time_parameterize,
 };
 use nalgebra::{Point3, Translation3, Vector3};
@@ -17,7 +17,7 @@ use crate::pulling::{Executor, Measured, Progress, Step, measure, scene};
 use crate::tumble::{TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite};
 use crate::tumbling::cartesian::{at_speed, ik_free_sorted, line_path, timed};
 use crate::tumbling::push::{PushReach, holder_samples, resample, rope_profile};
-use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, take_over};
+use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
 
 /// Rope given in each loosened state s_i′ (m of pulling rope).
 const LOOSEN_M: f64 = 0.015;
@@ -73,6 +73,9 @@ struct Run {
     hand_max: f64,
     start_tilt: f64,
     hand_overs: usize,
+    /// The holder's rope profile (time s, rope taken in m) of the last plan its grasp could not
+    /// follow: the next holder's grasp is chosen so that it can.
+    profile: Option<Vec<(f64, f64)>>,
     /// Planned when the arms are ready: (plan, pusher's push, holder's rope).
     ready: Option<(TumblePlan, JointTrajectory, JointTrajectory, f64)>,
     record: Option<TumbleRecord>,
@@ -193,12 +196,13 @@ impl Run {
             reach.along = along;
             let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
             match result.map_err(|e| (e.to_string(), e)) {
-                Ok(plan) => match reach.push_samples(&plan) {
-                    Ok(push) => {
-                        attempt = Some(Ok((plan, push)));
+                // A push the arm cannot follow in time (near a singularity) tries the next plane.
+                Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
+                    Ok((slow, push, traj)) => {
+                        attempt = Some(Ok((plan, slow, push, traj)));
                         break;
                     }
-                    Err(e) => attempt = Some(Err(e)),
+                    Err(e) => attempt = Some(Err(format!("the push: {e}"))),
                 },
                 Err((text, e)) => {
                     let kinematic = matches!(e, crate::tumble::TumbleError::NoSequence { .. });
@@ -209,7 +213,7 @@ impl Run {
                 }
             }
         }
-        let (mut plan, push) = attempt.expect("at least one offset")?;
+        let (mut plan, slow, push, push_traj) = attempt.expect("at least one offset")?;
         // Every attempt counts: force problems, sequences and the lazy kinematic checks.
         plan.planning_s = clock.elapsed().as_secs_f64();
         if ctx.viz.is_attached() {
@@ -217,18 +221,20 @@ impl Run {
                 .push_plan(&crate::viz::PushPlanView::from_plan(&plan, self.pusher));
         }
         let falls = f64::from(ctx.robot.layout().falls);
-        let profile = resample(&rope_profile(&plan, falls, LOOSEN_M), 0.1);
+        let mut profile = rope_profile(&plan, falls, LOOSEN_M);
+        profile.iter_mut().for_each(|p| p.0 *= slow);
+        let profile = resample(&profile, 0.1);
         let taken = profile.iter().map(|p| p.1).fold(0.0, f64::max);
         let holder_q = m.q[self.holder.index()];
-        let rope = match holder_samples(&ctx.robot, self.holder, &holder_q, &guide, &profile) {
+        let rope = match holder_samples(&sc, self.holder, &holder_q, &guide, &profile) {
             Ok(r) => r,
             Err(e) if self.hand_overs < MAX_HAND_OVERS => {
                 tracing::info!(target: "hoist_skills", "TumblePush: {e}; handing the rope over first");
+                self.profile = Some(profile);
                 return self.hand_over(&sc, self.pusher, &guide, &hands);
             }
             Err(e) => return Err(e),
         };
-        let push_traj = timed(&push, 1.0).map_err(|e| format!("the push: {e}"))?;
         let rope_traj = timed(&rope, 1.0).map_err(|e| format!("the rope hand: {e}"))?;
         // The approach: RRT-Connect to a pose behind the first pushing point, then straight on.
         let first = push[0].1;
@@ -300,7 +306,9 @@ impl Run {
         )))
     }
 
-    /// `taker` takes the rope over from the holder, as high on the rope as it can.
+    /// `taker` takes the rope over from the holder, mid-way up the loaded rope or else on the
+    /// tail below. The arm that will hold it through the push takes it where it can follow the
+    /// rope profile of the push (if one is known).
     fn hand_over(
         &mut self,
         sc: &hoist_robot::PlanningScene,
@@ -322,10 +330,30 @@ impl Run {
                 .vector,
         );
         let up = (guide - hand).normalize();
+        // Positive: up the loaded rope toward the guide, mid-way first (a grasp at the top of
+        // the arm's reach leaves no room to loosen); negative: down the hanging tail.
+        let offsets = [
+            0.20, 0.25, 0.15, 0.30, 0.10, 0.35, -0.15, -0.20, -0.25, -0.30, -0.35,
+        ];
+        let profile = if taker == self.pusher {
+            None
+        } else {
+            self.profile.clone()
+        };
         let mut last = String::new();
-        // Mid-way up first: a grasp at the top of the arm's reach leaves no room to loosen.
-        for d in [0.20, 0.25, 0.15, 0.30, 0.10, 0.35] {
-            match take_over(sc, taker, &(hand + up * d), &up, hands) {
+        for d in offsets {
+            let (point, axis) = if d > 0.0 {
+                (hand + up * d, up)
+            } else {
+                (hand + Vector3::z() * d, Vector3::z())
+            };
+            // The arm that holds through the push must follow the push's rope profile.
+            let follows = |scene: &hoist_robot::PlanningScene, q: &Joints| {
+                let p = profile.as_ref()?;
+                holder_samples(scene, taker, q, guide, p).ok().map(|_| 1.0)
+            };
+            let then: Option<Then<'_>> = profile.as_ref().map(|_| &follows as Then<'_>);
+            match take_over(sc, taker, &point, &axis, hands, then) {
                 Ok(t) => {
                     return Ok(Phase::Prepare(Executor::new(
                         self.ctx.robot.clone(),
@@ -457,21 +485,30 @@ impl Run {
         sc.set_plate(None);
         let q = m.q[self.pusher.index()];
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
-        let (off, covered) = line_path(
-            &sc,
-            self.pusher,
-            &q,
-            &pose,
-            &(pose.rotation * -Vector3::z()),
-            0.10,
-            0.01,
-        );
-        if covered < 0.02 {
+        // Back along the tool, else away from the face it pushed, toward the robot, or up: at
+        // the end of a push the wrist can be near a singularity on one of them.
+        let press = self
+            .record
+            .as_ref()
+            .and_then(|r| r.plan.instants.last())
+            .map_or(Vector3::zeros(), |p| p.press_direction);
+        let off = [
+            pose.rotation * -Vector3::z(),
+            -press,
+            -Vector3::x(),
+            Vector3::z(),
+        ]
+        .iter()
+        .filter(|d| d.norm() > 0.5)
+        .map(|d| line_path(&sc, self.pusher, &q, &pose, d, 0.10, 0.01))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .filter(|(_, covered)| *covered >= 0.02);
+        let Some((off, _)) = off else {
             return Err(format!(
                 "the {} fingertip cannot back off the plate",
                 self.pusher
             ));
-        }
+        };
         let away = timed(&at_speed(&off, 0.01, 0.05), 1.0)?;
         Ok(Phase::Retreat(Executor::new(
             ctx.robot.clone(),
@@ -571,6 +608,7 @@ impl StatefulAction for TumblePush {
             hand_max: t.get_input("hand_force_max_n")?,
             start_tilt: tilt_deg.to_radians(),
             hand_overs: 0,
+            profile: None,
             ready: None,
             record: None,
             seed,
@@ -622,4 +660,23 @@ impl StatefulAction for TumblePush {
             run.write_record();
         }
     }
+}
+
+/// Configurations in time: (s, q).
+type Samples = Vec<(f64, Joints)>;
+
+/// The push timed at the plan's pace, or slowed down (×1.5, ×2, ×3) where that would drive a
+/// joint past its speed limit — near a singularity a small step of the tool is a large one of
+/// the elbow. Tumbling is quasi-static, so a slower push is the same push. Returns the factor,
+/// the retimed samples and the trajectory.
+fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), String> {
+    let mut last = String::new();
+    for slow in [1.0, 1.5, 2.0, 3.0] {
+        let samples: Samples = push.iter().map(|&(t, q)| (t * slow, q)).collect();
+        match timed(&samples, 1.0) {
+            Ok(traj) => return Ok((slow, samples, traj)),
+            Err(e) => last = e,
+        }
+    }
+    Err(format!("{last} even three times slower"))
 }

@@ -117,7 +117,28 @@ pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTraject
         }
         points.push(TrajectoryPoint { time_s: t, q, qd });
     }
-    Ok(JointTrajectory { points })
+    let traj = JointTrajectory { points };
+    // The cubic between samples can be faster than its ends (a jump between two samples is
+    // twice its central difference): check inside each segment as the back ends do.
+    for w in traj.points.windows(2) {
+        for k in 1..8 {
+            let t = w[0].time_s + (w[1].time_s - w[0].time_s) * f64::from(k) / 8.0;
+            let Some((_, qd)) = traj.sample(t) else {
+                continue;
+            };
+            for j in 0..6 {
+                let limit = MAX_JOINT_SPEED[j] * speed_scale;
+                if qd[j].abs() > limit {
+                    return Err(format!(
+                        "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
+                        j + 1,
+                        qd[j]
+                    ));
+                }
+            }
+        }
+    }
+    Ok(traj)
 }
 
 /// Samples of a path at constant TCP speed: `path[k]` is `spacing` m after `path[k − 1]`;

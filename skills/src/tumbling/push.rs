@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use hoist_robot::ik::{joint_distance_sq, wrap_near};
 use hoist_robot::ur3e::within_limits;
-use hoist_robot::{ArmId, Joints, PlanningScene, Robot};
+use hoist_robot::{ArmId, Body, Joints, PlanningScene, Robot};
 use nalgebra::{
     Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector2, Vector3,
 };
@@ -358,27 +358,41 @@ pub fn resample(profile: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
 }
 
 /// The holding arm's configurations along `profile`: its TCP moved along the rope's line away
-/// from the guide sheave by the rope taken in (toward it when paying out), orientation kept.
+/// from the guide sheave by the rope taken in (toward it when paying out), orientation kept,
+/// each clear of the robot frame, the table, obstacles and itself in `scene` (the other arm
+/// pushes elsewhere; the plate stands apart from the rope).
 pub fn holder_samples(
-    robot: &Robot,
+    scene: &PlanningScene,
     arm: ArmId,
     q0: &Joints,
     guide: &Point3<f64>,
     profile: &[(f64, f64)],
 ) -> Result<Vec<(f64, Joints)>, String> {
+    let robot = scene.robot();
     let start = robot.tcp_pose(arm, q0);
     let away = (Point3::from(start.translation.vector) - guide).normalize();
     let mut out = Vec::with_capacity(profile.len());
     let mut prev = *q0;
+    let fails = |s: f64, why: &str| {
+        format!(
+            "the {arm} arm cannot move the rope {:.0} mm {} the guide sheave from its grasp{why}",
+            s.abs() * 1e3,
+            if s >= 0.0 { "away from" } else { "toward" }
+        )
+    };
     for &(t, s) in profile {
         let pose = Translation3::from(away * s) * start;
-        let q = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP).ok_or_else(|| {
-            format!(
-                "the {arm} arm cannot move the rope {:.0} mm {} the guide sheave from its grasp",
-                s.abs() * 1e3,
-                if s >= 0.0 { "away from" } else { "toward" }
-            )
-        })?;
+        let q = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP).ok_or_else(|| fails(s, ""))?;
+        if let Some(c) = scene
+            .collisions(arm, &q)
+            .into_iter()
+            .find(|c| !matches!(c.other, Body::OtherArm { .. }))
+        {
+            return Err(fails(
+                s,
+                &format!(" ({} would touch {:?})", c.link, c.other),
+            ));
+        }
         out.push((t, q));
         prev = q;
     }

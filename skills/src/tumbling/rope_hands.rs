@@ -79,25 +79,56 @@ pub struct TakeOver {
     pub holder_q: Joints,
     /// The taker's grasp centre (m).
     pub grasp_point: Point3<f64>,
+    /// The [`Then`] score of the grasp (0 without one).
+    pub follow_stroke: f64,
+}
+
+/// What the taker does after a take-over, by which its grasp is chosen: a score of the taker's
+/// grasp configuration in the scene the take-over leaves (arms where they end), `None` if the
+/// grasp will not do. The highest score is tried first.
+pub type Then<'a> = &'a dyn Fn(&PlanningScene, &Joints) -> Option<f64>;
+
+/// A [`Then`] scoring a grasp by the stroke the taker can then make toward (`feed`) or away
+/// from the guide sheave.
+pub fn then_stroke(
+    guide: Point3<f64>,
+    feed: bool,
+    s: HandSettings,
+    taker: ArmId,
+) -> impl Fn(&PlanningScene, &Joints) -> Option<f64> {
+    move |scene: &PlanningScene, _q: &Joints| Some(stroke_path(scene, taker, &guide, feed, &s).1)
+}
+
+/// A grasp that passed the cheap checks (IK, the straight approach, the holder's back-off).
+struct Candidate {
+    q_pre: Joints,
+    onto: Vec<Joints>,
+    off: Vec<Joints>,
+    /// The back-off needs one of the last resorts.
+    off_late: bool,
+    follow: f64,
 }
 
 /// Plan `taker` taking the rope over from `holder` at `point` (rope along `axis` there): RRT to
 /// the pre-grasp pose, straight onto the rope, close, then the holder opens and backs off along
-/// its approach axis. `scene` has both arms where they are and the plate.
+/// its approach axis. `scene` has both arms where they are and the plate. With `then`, of the
+/// feasible grasps the one it scores highest is tried first.
 pub fn take_over(
     scene: &PlanningScene,
     taker: ArmId,
     point: &Point3<f64>,
     axis: &Vector3<f64>,
     s: &HandSettings,
+    then: Option<Then<'_>>,
 ) -> Result<TakeOver, String> {
+    const MAX_TRIED: usize = 40;
     let holder = taker.other();
     let robot = scene.robot().clone();
     let q_taker = *scene.joints(taker);
     let q_holder = *scene.joints(holder);
     let mut open_scene = scene.clone();
     open_scene.set_gripper_width(taker, OPEN_WIDTH);
-    let mut tried = 0;
+    let h_pose = robot.tcp_pose(holder, &q_holder);
     // Approaching from the robot's side (+x) first: backing off then moves the hand toward the
     // robot, away from the plate.
     let mut grasps = rope_grasps(point, axis);
@@ -106,21 +137,17 @@ pub fn take_over(
         let bx = (b.rotation * Vector3::z()).x;
         bx.total_cmp(&ax)
     });
-    for grasp in grasps {
+    let mut candidates = Vec::new();
+    let (mut tried, mut blocked_onto, mut blocked_off, mut rejected) = (0, 0, 0, 0);
+    'grasps: for grasp in grasps {
         let back = grasp * Translation3::new(0.0, 0.0, -s.approach);
         for q_pre in ik_free_sorted(&open_scene, taker, &back, &q_taker) {
             tried += 1;
-            if tried > 40 {
-                return Err(format!(
-                    "the {taker} arm: no approach onto the rope at ({:.0}, {:.0}, {:.0}) mm plans \
-                     (40 tried)",
-                    point.x * 1e3,
-                    point.y * 1e3,
-                    point.z * 1e3
-                ));
+            if tried > MAX_TRIED {
+                break 'grasps;
             }
             // Straight onto the rope.
-            let (line, covered) = line_path(
+            let (onto, covered) = line_path(
                 &open_scene,
                 taker,
                 &q_pre,
@@ -130,88 +157,152 @@ pub fn take_over(
                 0.01,
             );
             if covered < s.approach - 1e-6 {
+                blocked_onto += 1;
                 continue;
             }
-            let q_grasp = *line.last().expect("q_pre");
-            // The holder's back-off, with the taker on the rope.
+            let q_grasp = *onto.last().expect("q_pre");
+            // The holder's back-off, with the taker on the rope: back along its approach axis,
+            // else toward the robot, down, and at the edge of its reach toward its base, its own
+            // side or up
+            // (grasps that need those come last).
             let mut held = open_scene.clone();
             held.set_joints(taker, q_grasp);
             held.set_gripper_width(holder, OPEN_WIDTH);
-            let h_pose = robot.tcp_pose(holder, &q_holder);
-            // Back along its approach axis, else toward the robot, else down.
+            let own_side = Vector3::y() * robot.base(holder).translation.y.signum();
+            let to_base = robot.base(holder).translation.vector - h_pose.translation.vector;
             let off = [
                 h_pose.rotation * -Vector3::z(),
                 -Vector3::x(),
                 -Vector3::z(),
+                to_base.normalize(),
+                own_side,
+                Vector3::z(),
             ]
             .iter()
-            .map(|d| line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01))
-            .find(|(_, len)| *len >= 0.05);
-            let Some((off, _)) = off else {
+            .enumerate()
+            .map(|(k, d)| {
+                (
+                    k,
+                    line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01),
+                )
+            })
+            .find(|(_, (_, len))| *len >= 0.05);
+            let Some((off_dir, (off, _))) = off else {
+                blocked_off += 1;
                 continue;
             };
-            let config = RrtConfig {
-                seed: s.seed,
-                time_limit_s: Some(0.5),
-                ..RrtConfig::default()
+            let follow = match then {
+                None => 0.0,
+                Some(score) => {
+                    held.set_joints(holder, *off.last().expect("q_holder"));
+                    held.set_gripper_width(taker, scene.gripper_width(holder));
+                    match score(&held, &q_grasp) {
+                        Some(v) => v,
+                        None => {
+                            rejected += 1;
+                            continue;
+                        }
+                    }
+                }
             };
-            let Ok(path) = rrt_connect(&open_scene, taker, &q_taker, &q_pre, &config) else {
-                continue;
-            };
-            let Ok(transfer) = time_parameterize(&path, s.speed_scale) else {
-                continue;
-            };
-            let Ok(onto) = timed(&at_speed(&line, 0.01, 0.05), 1.0) else {
-                continue;
-            };
-            let Ok(away) = timed(&at_speed(&off, 0.01, 0.08), 1.0) else {
-                continue;
-            };
-            let holder_q = *off.last().expect("q_holder");
-            let mut steps = Vec::new();
-            if scene.gripper_width(taker) < OPEN_WIDTH - 0.005 {
-                steps.push(Step::Open(taker));
-            }
-            steps.extend([
-                Step::Move {
-                    arm: taker,
-                    what: "approach to the rope",
-                    trajectory: transfer,
-                    pull: false,
-                },
-                Step::Move {
-                    arm: taker,
-                    what: "move onto the rope",
-                    trajectory: onto,
-                    pull: false,
-                },
-                Step::Close(taker),
-                Step::Settle(0.2),
-                Step::VerifyHold(taker, "after closing on the rope"),
-                Step::Release {
-                    arm: holder,
-                    keeper: taker,
-                },
-                Step::Move {
-                    arm: holder,
-                    what: "back-off from the rope",
-                    trajectory: away,
-                    pull: false,
-                },
-            ]);
-            return Ok(TakeOver {
-                steps,
-                grasp_q: q_grasp,
-                holder_q,
-                grasp_point: *point,
+            candidates.push(Candidate {
+                q_pre,
+                onto,
+                off,
+                off_late: off_dir >= 3,
+                follow,
             });
         }
     }
-    Err(format!(
-        "the {taker} arm: no collision-free grasp of the rope at ({:.0}, {:.0}, {:.0}) mm",
+    let at = format!(
+        "({:.0}, {:.0}, {:.0}) mm",
         point.x * 1e3,
         point.y * 1e3,
         point.z * 1e3
+    );
+    if candidates.is_empty() {
+        tracing::debug!(
+            target: "hoist_skills",
+            "take-over by the {taker} arm at {at}: {tried} pre-grasp configurations, {blocked_onto} \
+             could not move onto the rope, for {blocked_off} the holder could not back off, \
+             {rejected} would not do for what follows"
+        );
+        return Err(if tried > MAX_TRIED {
+            format!("the {taker} arm: no approach onto the rope at {at} plans ({MAX_TRIED} tried)")
+        } else if rejected > 0 {
+            format!(
+                "the {taker} arm: of the grasps of the rope at {at}, none suits what follows \
+                 ({rejected} tried)"
+            )
+        } else {
+            format!("the {taker} arm: no collision-free grasp of the rope at {at}")
+        });
+    }
+    // Stable: among equal strokes the approach order above stands.
+    candidates.sort_by(|a, b| {
+        b.follow
+            .total_cmp(&a.follow)
+            .then(a.off_late.cmp(&b.off_late))
+    });
+    let config = RrtConfig {
+        seed: s.seed,
+        time_limit_s: Some(0.5),
+        ..RrtConfig::default()
+    };
+    for c in candidates {
+        let Ok(path) = rrt_connect(&open_scene, taker, &q_taker, &c.q_pre, &config) else {
+            continue;
+        };
+        let Ok(transfer) = time_parameterize(&path, s.speed_scale) else {
+            continue;
+        };
+        let Ok(onto) = timed(&at_speed(&c.onto, 0.01, 0.05), 1.0) else {
+            continue;
+        };
+        let Ok(away) = timed(&at_speed(&c.off, 0.01, 0.08), 1.0) else {
+            continue;
+        };
+        let mut steps = Vec::new();
+        if scene.gripper_width(taker) < OPEN_WIDTH - 0.005 {
+            steps.push(Step::Open(taker));
+        }
+        steps.extend([
+            Step::Move {
+                arm: taker,
+                what: "approach to the rope",
+                trajectory: transfer,
+                pull: false,
+            },
+            Step::Move {
+                arm: taker,
+                what: "move onto the rope",
+                trajectory: onto,
+                pull: false,
+            },
+            Step::Close(taker),
+            Step::Settle(0.2),
+            Step::VerifyHold(taker, "after closing on the rope"),
+            Step::Release {
+                arm: holder,
+                keeper: taker,
+            },
+            Step::Move {
+                arm: holder,
+                what: "back-off from the rope",
+                trajectory: away,
+                pull: false,
+            },
+        ]);
+        return Ok(TakeOver {
+            steps,
+            grasp_q: *c.onto.last().expect("q_pre"),
+            holder_q: *c.off.last().expect("q_holder"),
+            grasp_point: *point,
+            follow_stroke: c.follow,
+        });
+    }
+    Err(format!(
+        "the {taker} arm: no collision-free path to a grasp of the rope at {at}"
     ))
 }
 
@@ -223,6 +314,32 @@ pub struct Stroke {
     pub end_q: Joints,
 }
 
+/// The joint path of a stroke of `arm` from where it is along the line to (`feed`) or from the
+/// guide sheave, as far as it goes up to `s.max_stroke`, and its length (m). A stroke stopped
+/// by the arm's reach ends 80 mm short of it, so that the hand can still back off the rope at
+/// the next hand-over.
+pub fn stroke_path(
+    scene: &PlanningScene,
+    arm: ArmId,
+    guide: &Point3<f64>,
+    feed: bool,
+    s: &HandSettings,
+) -> (Vec<Joints>, f64) {
+    let q0 = *scene.joints(arm);
+    let pose = scene.robot().tcp_pose(arm, &q0);
+    let hand = Point3::from(pose.translation.vector);
+    let toward = (guide - hand).normalize();
+    let dir = if feed { toward } else { -toward };
+    let (mut path, mut length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
+    if length < s.max_stroke - 1e-6 && path.len() > 9 {
+        path.truncate(path.len() - 8);
+        length -= 0.08;
+    }
+    (path, length)
+}
+
+/// Plan a stroke (see [`stroke_path`]) as a timed step; fails if it would be shorter than
+/// `s.min_stroke`.
 pub fn stroke(
     scene: &PlanningScene,
     arm: ArmId,
@@ -231,17 +348,7 @@ pub fn stroke(
     s: &HandSettings,
 ) -> Result<Stroke, String> {
     let q0 = *scene.joints(arm);
-    let pose = scene.robot().tcp_pose(arm, &q0);
-    let hand = Point3::from(pose.translation.vector);
-    let toward = (guide - hand).normalize();
-    let dir = if feed { toward } else { -toward };
-    let (mut path, mut length) = line_path(scene, arm, &q0, &pose, &dir, s.max_stroke, 0.01);
-    if length < s.max_stroke - 1e-6 && path.len() > 9 {
-        // Stopped by the arm's reach: end 80 mm short of it, so that the hand can still back
-        // off the rope at the hand-over.
-        path.truncate(path.len() - 8);
-        length -= 0.08;
-    }
+    let (path, length) = stroke_path(scene, arm, guide, feed, s);
     if length < s.min_stroke {
         return Err(format!(
             "the {arm} arm can move the rope only {:.0} mm {} the guide sheave from its grasp",
