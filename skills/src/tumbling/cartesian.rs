@@ -90,6 +90,19 @@ pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTraject
     if samples.len() < 2 {
         return Err("a trajectory needs at least two samples".into());
     }
+    let too_fast = |t: f64, qd: &Joints| -> Result<(), String> {
+        for j in 0..6 {
+            let limit = MAX_JOINT_SPEED[j] * speed_scale;
+            if qd[j].abs() > limit {
+                return Err(format!(
+                    "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
+                    j + 1,
+                    qd[j]
+                ));
+            }
+        }
+        Ok(())
+    };
     let n = samples.len();
     let mut points = Vec::with_capacity(n);
     for i in 0..n {
@@ -101,17 +114,7 @@ pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTraject
             let (tb, qb) = samples[i + 1];
             std::array::from_fn(|j| (qb[j] - qa[j]) / (tb - ta))
         };
-        for j in 0..6 {
-            // The Hermite segment peaks at about 1.5 × its secant slope.
-            let limit = MAX_JOINT_SPEED[j] * speed_scale;
-            if qd[j].abs() > limit {
-                return Err(format!(
-                    "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
-                    j + 1,
-                    qd[j]
-                ));
-            }
-        }
+        too_fast(t, &qd)?;
         if i > 0 && t <= samples[i - 1].0 {
             return Err(format!("sample times must increase (at {t} s)"));
         }
@@ -123,18 +126,8 @@ pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTraject
     for w in traj.points.windows(2) {
         for k in 1..8 {
             let t = w[0].time_s + (w[1].time_s - w[0].time_s) * f64::from(k) / 8.0;
-            let Some((_, qd)) = traj.sample(t) else {
-                continue;
-            };
-            for j in 0..6 {
-                let limit = MAX_JOINT_SPEED[j] * speed_scale;
-                if qd[j].abs() > limit {
-                    return Err(format!(
-                        "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
-                        j + 1,
-                        qd[j]
-                    ));
-                }
+            if let Some((_, qd)) = traj.sample(t) {
+                too_fast(t, &qd)?;
             }
         }
     }
@@ -158,4 +151,22 @@ pub fn at_speed(path: &[Joints], spacing: f64, speed: f64) -> Vec<(f64, Joints)>
         out.push((t, *q));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Joint 1 moves 0.5 rad in one 0.1 s step between samples at rest: the central differences
+    /// (2.5 rad/s) are within π rad/s, the cubic through them is not, so it is refused —
+    /// and accepted once the step takes three times as long.
+    #[test]
+    fn a_jump_between_two_samples_is_refused() {
+        let q = |a: f64| [a, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let fast = [(0.0, q(0.0)), (0.1, q(0.0)), (0.2, q(0.5)), (0.3, q(0.5))];
+        let err = timed(&fast, 1.0).unwrap_err();
+        assert!(err.starts_with("joint 1 would move at"), "{err}");
+        let slow: Vec<_> = fast.iter().map(|&(t, q)| (3.0 * t, q)).collect();
+        assert!(timed(&slow, 1.0).is_ok());
+    }
 }
