@@ -224,6 +224,51 @@ fn closing_the_gripper_on_a_bar_between_the_pads_collides() {
     );
 }
 
+/// Leaving the other arm out: a right-arm configuration whose only contact is the left arm
+/// passes `check_without_other_arm` and fails `check`; one in the table fails both.
+#[test]
+fn the_check_without_the_other_arm_sees_everything_else() {
+    let mut s = scene();
+    let p = Vector3::new(0.3, 0.0, 1.35);
+    let ql = free_ik(&s, ArmId::Left, &tcp_pose(p, Vector3::new(0.0, -1.0, 0.0))).expect("left");
+    s.set_joints(ArmId::Left, ql);
+    let pose_r = tcp_pose(
+        p + Vector3::new(0.0, 0.01, 0.0),
+        Vector3::new(0.0, 1.0, 0.0),
+    );
+    let only_the_other_arm = s
+        .robot()
+        .ik_tcp(ArmId::Right, &pose_r)
+        .iter()
+        .map(|sol| sol.q)
+        .find(|q| {
+            let hits = s.collisions(ArmId::Right, q);
+            !hits.is_empty()
+                && hits
+                    .iter()
+                    .all(|c| matches!(c.other, Body::OtherArm { .. }))
+        })
+        .expect("a right-arm configuration touching only the left arm");
+    assert!(s.check(ArmId::Right, &only_the_other_arm).is_err());
+    assert_eq!(
+        s.check_without_other_arm(ArmId::Right, &only_the_other_arm),
+        Ok(())
+    );
+    let table_z = s.robot().layout().table.top_z;
+    let in_table = tcp_pose(Vector3::new(0.3, -0.2, table_z - 0.02), -Vector3::z());
+    let q = s
+        .robot()
+        .ik_tcp(ArmId::Right, &in_table)
+        .iter()
+        .next()
+        .expect("ik")
+        .q;
+    let c = s
+        .check_without_other_arm(ArmId::Right, &q)
+        .expect_err("in the table");
+    assert_eq!(c.other, Body::Table, "{c:?}");
+}
+
 #[test]
 fn margin_turns_near_misses_into_collisions() {
     let mut s = scene();

@@ -26,10 +26,10 @@ pub fn pose_error(a: &Isometry3<f64>, b: &Isometry3<f64>) -> (f64, f64) {
 /// (`HOIST_PROPTEST_SEED` explores others locally), and no regression files written into the
 /// source tree — a case found this way becomes a named test.
 pub fn proptest_config(cases: u32) -> Config {
-    let seed = std::env::var("HOIST_PROPTEST_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(0x5eed);
+    let seed = std::env::var("HOIST_PROPTEST_SEED").map_or(0x5eed, |s| {
+        s.parse()
+            .unwrap_or_else(|_| panic!("HOIST_PROPTEST_SEED={s:?} is not a u64"))
+    });
     Config {
         cases,
         rng_seed: RngSeed::Fixed(seed),

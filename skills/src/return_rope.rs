@@ -128,11 +128,7 @@ impl Run {
                 &self.hands,
                 Some(&then),
             ) {
-                Ok(t)
-                    if best
-                        .as_ref()
-                        .is_none_or(|(_, b)| t.follow_stroke > b.follow_stroke) =>
-                {
+                Ok(t) if best.as_ref().is_none_or(|(_, b)| t.score > b.score) => {
                     best = Some((d, t));
                 }
                 Ok(_) => {}
@@ -140,7 +136,7 @@ impl Run {
             }
             if best
                 .as_ref()
-                .is_some_and(|(_, b)| b.follow_stroke >= self.hands.max_stroke - 1e-6)
+                .is_some_and(|(_, b)| b.score >= self.hands.max_stroke - 1e-6)
             {
                 break;
             }
@@ -157,7 +153,7 @@ impl Run {
                 hand.z * 1e3,
                 holder.other(),
                 d * 1e3,
-                t.follow_stroke * 1e3
+                t.score * 1e3
             );
             steps.extend(t.steps);
         }

@@ -335,11 +335,15 @@ impl Run {
         let offsets = [
             0.20, 0.25, 0.15, 0.30, 0.10, 0.35, -0.15, -0.20, -0.25, -0.30, -0.35,
         ];
-        let profile = if taker == self.pusher {
-            None
-        } else {
-            self.profile.clone()
+        // The arm that holds through the push must follow the push's rope profile.
+        let profile = self.profile.as_deref().filter(|_| taker != self.pusher);
+        let follows = |scene: &hoist_robot::PlanningScene| {
+            let p = profile?;
+            holder_samples(scene, taker, scene.joints(taker), guide, p)
+                .ok()
+                .map(|_| 1.0)
         };
+        let then: Option<Then<'_>> = profile.map(|_| &follows as Then<'_>);
         let mut last = String::new();
         for d in offsets {
             let (point, axis) = if d > 0.0 {
@@ -347,12 +351,6 @@ impl Run {
             } else {
                 (hand + Vector3::z() * d, Vector3::z())
             };
-            // The arm that holds through the push must follow the push's rope profile.
-            let follows = |scene: &hoist_robot::PlanningScene, q: &Joints| {
-                let p = profile.as_ref()?;
-                holder_samples(scene, taker, q, guide, p).ok().map(|_| 1.0)
-            };
-            let then: Option<Then<'_>> = profile.as_ref().map(|_| &follows as Then<'_>);
             match take_over(sc, taker, &point, &axis, hands, then) {
                 Ok(t) => {
                     return Ok(Phase::Prepare(Executor::new(
@@ -485,8 +483,8 @@ impl Run {
         sc.set_plate(None);
         let q = m.q[self.pusher.index()];
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
-        // Back along the tool, else away from the face it pushed, toward the robot, or up: at
-        // the end of a push the wrist can be near a singularity on one of them.
+        // Whichever goes furthest of: back along the tool, away from the face it pushed, toward
+        // the robot, up — at the end of a push the wrist can be near a singularity on some.
         let press = self
             .record
             .as_ref()

@@ -435,6 +435,18 @@ impl PlanningScene {
         found.pop().map_or(Ok(()), Err)
     }
 
+    /// As [`PlanningScene::check`] but leaving the other arm out: for motions planned while
+    /// the other arm will be elsewhere.
+    pub fn check_without_other_arm(&self, arm: ArmId, q: &Joints) -> Result<(), Collision> {
+        let mine = self.place(arm, q, self.angles[arm.index()]);
+        let mut found = Vec::new();
+        self.scan_static(arm, &mine, false, &mut found);
+        if found.is_empty() {
+            self.scan_self(arm, &mine, false, &mut found);
+        }
+        found.pop().map_or(Ok(()), Err)
+    }
+
     /// Whether `arm` at `q` collides with anything (as [`PlanningScene::check`]).
     pub fn collides(&self, arm: ArmId, q: &Joints) -> bool {
         self.check(arm, q).is_err()

@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use hoist_robot::ik::{joint_distance_sq, wrap_near};
 use hoist_robot::ur3e::within_limits;
-use hoist_robot::{ArmId, Body, Joints, PlanningScene, Robot};
+use hoist_robot::{ArmId, Joints, PlanningScene, Robot};
 use nalgebra::{
     Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector2, Vector3,
 };
@@ -383,16 +383,13 @@ pub fn holder_samples(
     for &(t, s) in profile {
         let pose = Translation3::from(away * s) * start;
         let q = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP).ok_or_else(|| fails(s, ""))?;
-        if let Some(c) = scene
-            .collisions(arm, &q)
-            .into_iter()
-            .find(|c| !matches!(c.other, Body::OtherArm { .. }))
-        {
+        if let Err(c) = scene.check_without_other_arm(arm, &q) {
             return Err(fails(
                 s,
                 &format!(" ({} would touch {:?})", c.link, c.other),
             ));
         }
+
         out.push((t, q));
         prev = q;
     }

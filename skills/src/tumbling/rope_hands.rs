@@ -73,20 +73,14 @@ pub fn rope_grasps(point: &Point3<f64>, axis: &Vector3<f64>) -> Vec<Isometry3<f6
 /// A planned take-over: the taker's approach, grasp, the holder's release and back-off.
 pub struct TakeOver {
     pub steps: Vec<Step>,
-    /// The taker's configuration on the rope.
-    pub grasp_q: Joints,
-    /// Where the former holder ends.
-    pub holder_q: Joints,
-    /// The taker's grasp centre (m).
-    pub grasp_point: Point3<f64>,
     /// The [`Then`] score of the grasp (0 without one).
-    pub follow_stroke: f64,
+    pub score: f64,
 }
 
-/// What the taker does after a take-over, by which its grasp is chosen: a score of the taker's
-/// grasp configuration in the scene the take-over leaves (arms where they end), `None` if the
-/// grasp will not do. The highest score is tried first.
-pub type Then<'a> = &'a dyn Fn(&PlanningScene, &Joints) -> Option<f64>;
+/// What the taker does after a take-over, by which its grasp is chosen: a score of the scene
+/// the take-over leaves (the taker on the rope, the holder backed off), `None` if the grasp will
+/// not do. The highest score is tried first.
+pub type Then<'a> = &'a dyn Fn(&PlanningScene) -> Option<f64>;
 
 /// A [`Then`] scoring a grasp by the stroke the taker can then make toward (`feed`) or away
 /// from the guide sheave.
@@ -95,8 +89,8 @@ pub fn then_stroke(
     feed: bool,
     s: HandSettings,
     taker: ArmId,
-) -> impl Fn(&PlanningScene, &Joints) -> Option<f64> {
-    move |scene: &PlanningScene, _q: &Joints| Some(stroke_path(scene, taker, &guide, feed, &s).1)
+) -> impl Fn(&PlanningScene) -> Option<f64> {
+    move |scene: &PlanningScene| Some(stroke_path(scene, taker, &guide, feed, &s).1)
 }
 
 /// A grasp that passed the cheap checks (IK, the straight approach, the holder's back-off).
@@ -106,7 +100,7 @@ struct Candidate {
     off: Vec<Joints>,
     /// The back-off needs one of the last resorts.
     off_late: bool,
-    follow: f64,
+    score: f64,
 }
 
 /// Plan `taker` taking the rope over from `holder` at `point` (rope along `axis` there): RRT to
@@ -163,8 +157,7 @@ pub fn take_over(
             let q_grasp = *onto.last().expect("q_pre");
             // The holder's back-off, with the taker on the rope: back along its approach axis,
             // else toward the robot, down, and at the edge of its reach toward its base, its own
-            // side or up
-            // (grasps that need those come last).
+            // side or up (grasps that need those come last).
             let mut held = open_scene.clone();
             held.set_joints(taker, q_grasp);
             held.set_gripper_width(holder, OPEN_WIDTH);
@@ -191,12 +184,12 @@ pub fn take_over(
                 blocked_off += 1;
                 continue;
             };
-            let follow = match then {
+            let score = match then {
                 None => 0.0,
-                Some(score) => {
+                Some(then) => {
                     held.set_joints(holder, *off.last().expect("q_holder"));
                     held.set_gripper_width(taker, scene.gripper_width(holder));
-                    match score(&held, &q_grasp) {
+                    match then(&held) {
                         Some(v) => v,
                         None => {
                             rejected += 1;
@@ -210,7 +203,7 @@ pub fn take_over(
                 onto,
                 off,
                 off_late: off_dir >= 3,
-                follow,
+                score,
             });
         }
     }
@@ -238,10 +231,10 @@ pub fn take_over(
             format!("the {taker} arm: no collision-free grasp of the rope at {at}")
         });
     }
-    // Stable: among equal strokes the approach order above stands.
+    // Stable: among equal scores the approach order above stands.
     candidates.sort_by(|a, b| {
-        b.follow
-            .total_cmp(&a.follow)
+        b.score
+            .total_cmp(&a.score)
             .then(a.off_late.cmp(&b.off_late))
     });
     let config = RrtConfig {
@@ -295,10 +288,7 @@ pub fn take_over(
         ]);
         return Ok(TakeOver {
             steps,
-            grasp_q: *c.onto.last().expect("q_pre"),
-            holder_q: *c.off.last().expect("q_holder"),
-            grasp_point: *point,
-            follow_stroke: c.follow,
+            score: c.score,
         });
     }
     Err(format!(
