@@ -45,12 +45,10 @@ fn pulling_action(c: &mut Criterion) {
         max_pairs: 30,
         seed,
     };
-    // As the tree does: a grasp point whose pairs do not plan is invalidated and the next one
-    // down is tried. The benchmark then times the action at the grasp point that plans.
-    let mut memory = LiftMemory::default();
-    for attempt in 0..5 {
-        let t0 = std::time::Instant::now();
-        let pairs = score_pairs(&ctx, &m, &rope, &memory, &request(1)).expect("pairs");
+    // One action as the tree plans it: the ranked pairs at the first valid grasp point, then
+    // the approach, close and pull of the best pair that plans.
+    let plan_once = |memory: &LiftMemory, seed: u64| {
+        let pairs = score_pairs(&ctx, &m, &rope, memory, &request(seed)).expect("pairs");
         let inp = ActionInput {
             ctx: &ctx,
             measured: &m,
@@ -58,9 +56,18 @@ fn pulling_action(c: &mut Criterion) {
             pairs: &pairs,
             prediction: None,
             settings: &settings,
-            seed: 1,
+            seed,
         };
-        match plan_action(&inp, ArmId::Right, Mode::Pull) {
+        let action = plan_action(&inp, ArmId::Right, Mode::Pull);
+        (pairs, action)
+    };
+    // As the tree does: a grasp point whose pairs do not plan is invalidated and the next one
+    // down is tried. The benchmark then times the action at the grasp point that plans.
+    let mut memory = LiftMemory::default();
+    for attempt in 0..5 {
+        let t0 = std::time::Instant::now();
+        let (pairs, action) = plan_once(&memory, 1);
+        match action {
             Ok(_) => break,
             Err(e) => {
                 eprintln!(
@@ -75,17 +82,8 @@ fn pulling_action(c: &mut Criterion) {
     let mut seed = 0u64;
     let mut plan = || {
         seed += 1;
-        let pairs = score_pairs(&ctx, &m, &rope, &memory, &request(seed)).expect("pairs");
-        let inp = ActionInput {
-            ctx: &ctx,
-            measured: &m,
-            tilt: 0.0,
-            pairs: &pairs,
-            prediction: None,
-            settings: &settings,
-            seed,
-        };
-        let action = plan_action(&inp, ArmId::Right, Mode::Pull).expect("a pull plans");
+        let (pairs, action) = plan_once(&memory, seed);
+        let action = action.expect("a pull plans");
         (pairs.planning_s, action.motion_s)
     };
     // What one action costs by part (the report's planning_s), printed once.
