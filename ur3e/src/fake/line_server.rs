@@ -8,6 +8,7 @@ use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
 use std::time::Duration;
 
+use crate::fake::accept::accept;
 use crate::fake::state::Shared;
 
 /// The reply to one request line, and whether the server then closes the session.
@@ -34,23 +35,9 @@ pub fn serve(
     greeting: Option<&'static str>,
     handler: Handler,
 ) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        {
-            let s = shared.lock();
-            if s.shutdown {
-                return;
-            }
-            if s.time_s < s.refuse_until_s {
-                continue;
-            }
-        }
-        let shared = Arc::clone(&shared);
-        let handler = Arc::clone(&handler);
-        let _ = std::thread::Builder::new()
-            .name(thread_name.into())
-            .spawn(move || session(stream, &shared, greeting, &handler));
-    }
+    accept(listener, shared, thread_name, move |stream, shared| {
+        session(stream, &shared, greeting, &handler)
+    });
 }
 
 fn session(stream: TcpStream, shared: &Arc<Shared>, greeting: Option<&str>, handler: &Handler) {

@@ -3,6 +3,7 @@
 //! limits and can inject faults. It is the test double of [`crate::Ur3eBackend`] and accepts
 //! UR's own RTDE clients.
 
+mod accept;
 mod controller;
 mod dashboard_server;
 mod gripper_server;

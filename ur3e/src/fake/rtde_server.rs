@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use crate::fake::accept::accept;
 use crate::fake::kinematics;
 use crate::fake::state::{DT, Shared, State};
 use crate::rtde::client::PackageReader;
@@ -148,23 +149,9 @@ struct Session {
 }
 
 pub fn serve(listener: TcpListener, shared: Arc<Shared>, version: ControllerVersion) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        {
-            let s = shared.lock();
-            if s.shutdown {
-                return;
-            }
-            if s.time_s < s.refuse_until_s {
-                drop(stream);
-                continue;
-            }
-        }
-        let shared = Arc::clone(&shared);
-        let _ = std::thread::Builder::new()
-            .name("fake-ur-rtde".into())
-            .spawn(move || connection(stream, shared, version));
-    }
+    accept(listener, shared, "fake-ur-rtde", move |stream, shared| {
+        connection(stream, shared, version)
+    });
 }
 
 fn connection(stream: TcpStream, shared: Arc<Shared>, version: ControllerVersion) {

@@ -10,27 +10,13 @@ use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
 use std::time::Duration;
 
+use crate::fake::accept::accept;
 use crate::fake::program;
 use crate::fake::state::Shared;
 use crate::rtde::MessageLevel;
 
 pub fn serve(listener: TcpListener, shared: Arc<Shared>) {
-    for stream in listener.incoming() {
-        let Ok(stream) = stream else { continue };
-        {
-            let s = shared.lock();
-            if s.shutdown {
-                return;
-            }
-            if s.time_s < s.refuse_until_s {
-                continue;
-            }
-        }
-        let shared = Arc::clone(&shared);
-        let _ = std::thread::Builder::new()
-            .name("fake-ur-script".into())
-            .spawn(move || connection(stream, shared));
-    }
+    accept(listener, shared, "fake-ur-script", connection);
 }
 
 /// Splits incoming text into whole programs.
