@@ -1,5 +1,5 @@
-//! The fake's accept loop, shared by its servers: one thread per client until the fake shuts
-//! down, and no clients while a fault refuses connections.
+//! The fake's accept loop and read polling, shared by its servers: one thread per client until
+//! the fake shuts down, and no clients while a fault refuses connections.
 
 use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
@@ -31,4 +31,13 @@ where
             .name(thread_name.into())
             .spawn(move || connection(stream, shared));
     }
+}
+
+/// A read that timed out (the servers poll with read timeouts to notice shutdowns and dropped
+/// connections), not a failed one.
+pub fn is_timeout(e: &std::io::Error) -> bool {
+    matches!(
+        e.kind(),
+        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
+    )
 }

@@ -8,7 +8,7 @@ use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::fake::accept::accept;
+use crate::fake::accept::{accept, is_timeout};
 use crate::fake::state::Shared;
 
 /// The reply to one request line, and whether the server then closes the session.
@@ -58,7 +58,7 @@ fn session(stream: TcpStream, shared: &Arc<Shared>, greeting: Option<&str>, hand
     loop {
         {
             let s = shared.lock();
-            if s.shutdown || s.drop_gen != generation {
+            if s.closes(generation) {
                 let _ = writer.shutdown(std::net::Shutdown::Both);
                 return;
             }
@@ -66,14 +66,7 @@ fn session(stream: TcpStream, shared: &Arc<Shared>, greeting: Option<&str>, hand
         match reader.read_line(&mut line) {
             Ok(0) => return,
             Ok(_) => {}
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                ) =>
-            {
-                continue;
-            }
+            Err(e) if is_timeout(&e) => continue,
             Err(_) => return,
         }
         // A timeout can split a line: keep reading until its newline.

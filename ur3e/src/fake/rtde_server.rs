@@ -218,7 +218,7 @@ fn read_loop(
     loop {
         {
             let s = shared.lock();
-            if s.shutdown || s.drop_gen != generation {
+            if s.closes(generation) {
                 return;
             }
         }
@@ -387,7 +387,7 @@ fn send_loop(
             .wait_timeout(s, Duration::from_millis(50))
             .map(|(g, _)| g)
             .unwrap_or_else(|e| e.into_inner().0);
-        if s.shutdown || s.drop_gen != generation {
+        if s.closes(generation) {
             return;
         }
         if s.tick == last_tick {

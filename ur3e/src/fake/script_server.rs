@@ -10,7 +10,7 @@ use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::fake::accept::accept;
+use crate::fake::accept::{accept, is_timeout};
 use crate::fake::program;
 use crate::fake::state::Shared;
 use crate::rtde::MessageLevel;
@@ -66,7 +66,7 @@ fn connection(mut stream: TcpStream, shared: Arc<Shared>) {
     loop {
         {
             let s = shared.lock();
-            if s.shutdown || s.drop_gen != generation {
+            if s.closes(generation) {
                 let _ = stream.shutdown(std::net::Shutdown::Both);
                 return;
             }
@@ -74,14 +74,7 @@ fn connection(mut stream: TcpStream, shared: Arc<Shared>) {
         let n = match stream.read(&mut buf) {
             Ok(0) => return,
             Ok(n) => n,
-            Err(e)
-                if matches!(
-                    e.kind(),
-                    std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                ) =>
-            {
-                continue;
-            }
+            Err(e) if is_timeout(&e) => continue,
             Err(_) => return,
         };
         for text in splitter.feed(&String::from_utf8_lossy(&buf[..n])) {

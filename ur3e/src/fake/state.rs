@@ -319,6 +319,11 @@ impl Shared {
 }
 
 impl State {
+    /// Whether a connection opened at drop generation `generation` must close now.
+    pub fn closes(&self, generation: u64) -> bool {
+        self.shutdown || self.drop_gen != generation
+    }
+
     pub fn log(&mut self, text: impl Into<String>) {
         let text = text.into();
         tracing::info!(target: "hoist_ur3e::fake", "{text}");
