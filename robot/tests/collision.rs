@@ -104,8 +104,9 @@ fn folded_elbow_collides_with_own_shoulder() {
     );
 }
 
-#[test]
-fn hands_at_the_same_point_hit_the_other_arm() {
+/// The left hand at (0.3, 0, 1.35) approaching along −y, and a right-hand pose 10 mm from it
+/// facing it: the right arm there must hit the left.
+fn hands_face_to_face() -> (PlanningScene, Joints, Isometry3<f64>) {
     let mut s = scene();
     let p = Vector3::new(0.3, 0.0, 1.35);
     let ql = free_ik(&s, ArmId::Left, &tcp_pose(p, Vector3::new(0.0, -1.0, 0.0))).expect("left");
@@ -114,6 +115,12 @@ fn hands_at_the_same_point_hit_the_other_arm() {
         p + Vector3::new(0.0, 0.01, 0.0),
         Vector3::new(0.0, 1.0, 0.0),
     );
+    (s, ql, pose_r)
+}
+
+#[test]
+fn hands_at_the_same_point_hit_the_other_arm() {
+    let (s, ql, pose_r) = hands_face_to_face();
     let sols = s.robot().ik_tcp(ArmId::Right, &pose_r);
     assert!(!sols.is_empty());
     for sol in &sols {
@@ -228,14 +235,7 @@ fn closing_the_gripper_on_a_bar_between_the_pads_collides() {
 /// passes `check_without_other_arm` and fails `check`; one in the table fails both.
 #[test]
 fn the_check_without_the_other_arm_sees_everything_else() {
-    let mut s = scene();
-    let p = Vector3::new(0.3, 0.0, 1.35);
-    let ql = free_ik(&s, ArmId::Left, &tcp_pose(p, Vector3::new(0.0, -1.0, 0.0))).expect("left");
-    s.set_joints(ArmId::Left, ql);
-    let pose_r = tcp_pose(
-        p + Vector3::new(0.0, 0.01, 0.0),
-        Vector3::new(0.0, 1.0, 0.0),
-    );
+    let (s, _, pose_r) = hands_face_to_face();
     let only_the_other_arm = s
         .robot()
         .ik_tcp(ArmId::Right, &pose_r)
