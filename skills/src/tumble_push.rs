@@ -147,7 +147,9 @@ impl Run {
         };
         let sc = scene(&ctx, &m, self.start_tilt);
         if self.holder == self.pusher {
-            // The pusher holds alone: the other arm takes the rope over, high on it.
+            // The pusher holds alone: the other arm takes the rope over, mid-way up it. (Choosing
+            // that grasp by the push's rope profile here was tried: the acrylic holder then
+            // stood in the pusher's way.)
             return self.hand_over(&sc, self.pusher.other(), &guide, &hands);
         }
         if m.holds[self.pusher.index()] {
@@ -182,48 +184,16 @@ impl Run {
                 self.hand_max,
             )));
         }
-        // The plan, with the pusher's reach checked against the holder where it is.
-        let k = &ctx.plate;
-        let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)
-            .map_err(|e| e.to_string())?;
-        let mut planner = TumblePlanner::new(self.settings.clone()).map_err(|e| e.to_string())?;
-        // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
-        let mut attempt = None;
-        let clock = std::time::Instant::now();
-        for along in PUSH_OFFSETS {
-            let mut reach =
-                PushReach::new(sc.clone(), self.pusher, k.clone(), m.q[self.pusher.index()]);
-            reach.along = along;
-            let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
-            match result.map_err(|e| (e.to_string(), e)) {
-                // A push the arm cannot follow in time (near a singularity) tries the next plane.
-                Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
-                    Ok((slow, push, traj)) => {
-                        attempt = Some(Ok((plan, slow, push, traj)));
-                        break;
-                    }
-                    Err(e) => attempt = Some(Err(format!("the push: {e}"))),
-                },
-                Err((text, e)) => {
-                    let kinematic = matches!(e, crate::tumble::TumbleError::NoSequence { .. });
-                    attempt = Some(Err(format!("tumbling plan: {text}")));
-                    if !kinematic {
-                        break;
-                    }
-                }
-            }
-        }
-        let (mut plan, slow, push, push_traj) = attempt.expect("at least one offset")?;
-        // Every attempt counts: force problems, sequences and the lazy kinematic checks.
-        plan.planning_s = clock.elapsed().as_secs_f64();
+        let PlannedPush {
+            plan,
+            push,
+            push_traj,
+            profile,
+        } = self.plan_push(&sc, &m)?;
         if ctx.viz.is_attached() {
             ctx.viz
                 .push_plan(&crate::viz::PushPlanView::from_plan(&plan, self.pusher));
         }
-        let falls = f64::from(ctx.robot.layout().falls);
-        let mut profile = rope_profile(&plan, falls, LOOSEN_M);
-        profile.iter_mut().for_each(|p| p.0 *= slow);
-        let profile = resample(&profile, 0.1);
         let taken = profile.iter().map(|p| p.1).fold(0.0, f64::max);
         let holder_q = m.q[self.holder.index()];
         let rope = match holder_samples(&sc, self.holder, &holder_q, &guide, &profile) {
@@ -304,6 +274,59 @@ impl Run {
             ],
             self.hand_max,
         )))
+    }
+
+    /// The push from the measured state, with the pusher's reach checked against the holder
+    /// where it is: the plan, the pusher's samples and trajectory (slowed where a joint needs
+    /// it) and the holder's rope profile (time s, rope taken in m) at the same pace.
+    fn plan_push(
+        &self,
+        sc: &hoist_robot::PlanningScene,
+        m: &Measured,
+    ) -> Result<PlannedPush, String> {
+        let ctx = &self.ctx;
+        let k = &ctx.plate;
+        let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)
+            .map_err(|e| e.to_string())?;
+        let mut planner = TumblePlanner::new(self.settings.clone()).map_err(|e| e.to_string())?;
+        // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
+        let mut attempt = None;
+        let clock = std::time::Instant::now();
+        for along in PUSH_OFFSETS {
+            let mut reach =
+                PushReach::new(sc.clone(), self.pusher, k.clone(), m.q[self.pusher.index()]);
+            reach.along = along;
+            let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
+            match result.map_err(|e| (e.to_string(), e)) {
+                // A push the arm cannot follow in time (near a singularity) tries the next plane.
+                Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
+                    Ok((slow, push, traj)) => {
+                        attempt = Some(Ok((plan, slow, push, traj)));
+                        break;
+                    }
+                    Err(e) => attempt = Some(Err(format!("the push: {e}"))),
+                },
+                Err((text, e)) => {
+                    let kinematic = matches!(e, crate::tumble::TumbleError::NoSequence { .. });
+                    attempt = Some(Err(format!("tumbling plan: {text}")));
+                    if !kinematic {
+                        break;
+                    }
+                }
+            }
+        }
+        let (mut plan, slow, push, push_traj) = attempt.expect("at least one offset")?;
+        // Every attempt counts: force problems, sequences and the lazy kinematic checks.
+        plan.planning_s = clock.elapsed().as_secs_f64();
+        let falls = f64::from(ctx.robot.layout().falls);
+        let mut profile = rope_profile(&plan, falls, LOOSEN_M);
+        profile.iter_mut().for_each(|p| p.0 *= slow);
+        Ok(PlannedPush {
+            plan,
+            push,
+            push_traj,
+            profile: resample(&profile, 0.1),
+        })
     }
 
     /// `taker` takes the rope over from the holder, mid-way up the loaded rope or else on the
@@ -662,6 +685,14 @@ impl StatefulAction for TumblePush {
 
 /// Configurations in time: (s, q).
 type Samples = Vec<(f64, Joints)>;
+
+/// A planned push (see `Run::plan_push`).
+struct PlannedPush {
+    plan: TumblePlan,
+    push: Samples,
+    push_traj: JointTrajectory,
+    profile: Vec<(f64, f64)>,
+}
 
 /// The push timed at the plan's pace, or slowed down (×1.5, ×2, ×3) where that would drive a
 /// joint past its speed limit — near a singularity a small step of the tool is a large one of
