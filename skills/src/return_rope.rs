@@ -117,8 +117,8 @@ impl Run {
         // leaves it the longest stroke, so the grasps do not creep down the arms' reach.
         let mut last = String::new();
         let mut best: Option<(f64, TakeOver)> = None;
+        let then = then_stroke(guide, true, self.hands, holder.other());
         for d in [0.40, 0.35, 0.30, 0.25, 0.20, 0.15] {
-            let then = then_stroke(guide, true, self.hands, holder.other());
             let point = hand - Vector3::z() * d;
             match take_over(
                 &after,
