@@ -34,3 +34,4 @@ expect:
   summary.rope_drops: 0
   summary.max_hand_force_n: {max: 30}
   tumble.measured_max_push_force_n: {max: 30}
+  tumble.measured_max_hand_force_n: {max: 30}

@@ -34,3 +34,7 @@ expect:
   summary.rope_drops: 0
   summary.max_hand_force_n: {max: 30}
   tumble.measured_max_push_force_n: {max: 30}
+  tumble.measured_max_hand_force_n: {max: 30}
+  # The push pays out ~0.7 m of rope, more than one grasp follows: it goes in stretches, each
+  # ending where the rope alone holds the box, and the last ends past the tipping tilt (116.6°).
+  tumble.pushed_to_tilt_deg: {min: 117}

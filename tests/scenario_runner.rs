@@ -84,29 +84,20 @@ fn bad_input_exits_2() {
     assert_eq!(out.lines().last(), Some("0 passed, 1 failed"));
 }
 
-/// The full flip (lift, push over, lower flat) of the plywood and acrylic boards, checked by
-/// their `expect:` sections: flipped as the simulator measures it, no rope drop, push and hand
-/// forces within 30 N.
+/// The full flip (lift, push over, lower flat) of the three shipped plates, checked by their
+/// `expect:` sections: flipped as the simulator measures it, no rope drop, push and hand forces
+/// within 30 N; the stainless box's push pays out more rope than one grasp can follow, so it
+/// goes in stretches and still ends past its tipping tilt.
 #[test]
-fn shipped_plywood_and_acrylic_boards_flip() {
-    let (code, out, err) = hoist(&[
-        "test",
-        "scenarios/plywood.yaml",
-        "scenarios/acrylic.yaml",
-        "--jobs",
-        "2",
-    ]);
-    assert_eq!(code, 0, "{out}{err}");
-    assert_eq!(out.lines().last(), Some("2 passed, 0 failed"), "{out}");
-}
-
-#[test]
-#[ignore = "the stainless box does not flip yet: its hand-over before the push finds no path (issue 6)"]
 fn shipped_scenarios_pass() {
-    let (code, out, err) = hoist(&["test", "scenarios"]);
+    let (code, out, err) = hoist(&["test", "scenarios", "--jobs", "2"]);
     assert_eq!(code, 0, "{out}{err}");
-    assert!(
-        out.lines().last().is_some_and(|l| l.ends_with(" 0 failed")),
-        "{out}"
-    );
+    assert_eq!(out.lines().last(), Some("3 passed, 0 failed"), "{out}");
+    for name in ["plywood", "acrylic", "stainless"] {
+        assert!(
+            out.lines()
+                .any(|l| l.starts_with(&format!("PASS {name} ("))),
+            "{out}"
+        );
+    }
 }

@@ -56,8 +56,8 @@ impl Default for RrtConfig {
 /// A collision-free joint path from `start` to `goal` for `arm` in `scene` (the other arm stays
 /// where the scene has it): waypoints joined by straight joint-space segments, start and goal
 /// included, shortcut. Interior edge samples keep half of [`RrtConfig::edge_resolution_m`] of
-/// clearance, so the segments between them are free too; within one resolution of the start or
-/// of a waypoint that is itself closer than that to an obstacle, only the samples are checked.
+/// clearance, so the segments between them are free too; within one resolution of an end that
+/// is itself closer than that to an obstacle, at an eighth of the resolution.
 pub fn rrt_connect(
     scene: &PlanningScene,
     arm: ArmId,
@@ -124,6 +124,8 @@ pub(crate) struct EdgeChecker<'a> {
     scene: &'a PlanningScene,
     /// The scene with half a resolution added to its margin.
     padded: PlanningScene,
+    /// The scene with half a fine resolution added to its margin.
+    fine_padded: PlanningScene,
     arm: ArmId,
     resolution: f64,
     levers: [f64; 6],
@@ -134,9 +136,12 @@ impl<'a> EdgeChecker<'a> {
         let resolution = resolution_m.max(1e-4);
         let mut padded = scene.clone();
         padded.set_margin(scene.margin() + resolution / 2.0);
+        let mut fine_padded = scene.clone();
+        fine_padded.set_margin(scene.margin() + resolution / FINE / 2.0);
         EdgeChecker {
             scene,
             padded,
+            fine_padded,
             arm,
             resolution,
             levers: *scene.robot().arm(arm).lever_arms(),
@@ -145,13 +150,20 @@ impl<'a> EdgeChecker<'a> {
 
     /// The segment from `a` (assumed free) to `b`, `b` included: interior samples at most one
     /// resolution of motion apart, each with half a resolution of clearance; `b` itself with
-    /// the scene's margin.
+    /// the scene's margin. A sample within one resolution of either end that lacks that
+    /// clearance (the end itself is close to an obstacle: an arm just backed off a rope, a
+    /// fingertip on the plate) has its neighbourhood certified at a finer resolution instead —
+    /// else no edge could leave such a configuration.
     pub fn free(&self, a: &Joints, b: &Joints) -> bool {
         let sweep: f64 = (0..6).map(|j| (b[j] - a[j]).abs() * self.levers[j]).sum();
         let steps = ((sweep / self.resolution).ceil() as usize).max(1);
         if self.scene.collides(self.arm, b) {
             return false;
         }
+        let near_end = |k: usize| {
+            let x = k as f64 / steps as f64 * sweep;
+            x <= self.resolution || sweep - x <= self.resolution
+        };
         // Coarse-to-fine order finds a blocked segment sooner than walking it.
         let mut stride = steps.next_power_of_two();
         let mut seen = vec![false; steps + 1];
@@ -164,7 +176,9 @@ impl<'a> EdgeChecker<'a> {
                     if k < steps {
                         let t = k as f64 / steps as f64;
                         let q: Joints = std::array::from_fn(|j| a[j] + (b[j] - a[j]) * t);
-                        if self.padded.collides(self.arm, &q) {
+                        if self.padded.collides(self.arm, &q)
+                            && !(near_end(k) && self.fine_free(a, b, k, steps, sweep))
+                        {
                             return false;
                         }
                     }
@@ -175,7 +189,24 @@ impl<'a> EdgeChecker<'a> {
         }
         true
     }
+
+    /// The part of the segment `a`–`b` that interior sample `k` of `steps` covers (from sample
+    /// `k − 1` to `k + 1`), in cells of at most a fine resolution of motion, each checked at its
+    /// centre with half a fine resolution of clearance: together they cover every point.
+    fn fine_free(&self, a: &Joints, b: &Joints, k: usize, steps: usize, sweep: f64) -> bool {
+        let (t0, t1) = ((k - 1) as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+        let fine = self.resolution / FINE;
+        let cells = (((t1 - t0) * sweep / fine).ceil() as usize).max(1);
+        (0..cells).all(|c| {
+            let t = t0 + (t1 - t0) * (c as f64 + 0.5) / cells as f64;
+            let q: Joints = std::array::from_fn(|j| a[j] + (b[j] - a[j]) * t);
+            !self.fine_padded.collides(self.arm, &q)
+        })
+    }
 }
+
+/// Near a close end, edges are certified at the resolution divided by this.
+const FINE: f64 = 8.0;
 
 struct Node {
     q: Joints,

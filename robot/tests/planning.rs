@@ -3,8 +3,8 @@
 //! within 1 mm of the line and inside the limits; trajectories respect the speed limits.
 
 use hoist_robot::{
-    ArmId, Body, Joints, LineConfig, PlanError, PlanningScene, RrtConfig, SceneBox, rrt_connect,
-    straight_line, time_parameterize, ur3e,
+    ArmId, Body, BodyKind, Joints, LineConfig, PlanError, PlanningScene, RrtConfig, SceneBox,
+    rrt_connect, straight_line, time_parameterize, ur3e,
 };
 use nalgebra::{Isometry3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -174,6 +174,50 @@ fn rrt_connect_solves_every_transfer_problem_on_every_seed() {
         needed_a_tree >= 20,
         "only {needed_a_tree} runs needed more than a straight segment"
     );
+}
+
+/// An arm that starts (or ends) 3 mm from an obstacle — as one does just after backing off a
+/// rope or a plate — still gets out: the edges next to it are certified at a finer resolution
+/// instead of asking 10 mm of clearance of every interior sample (which trapped such starts).
+#[test]
+fn rrt_connect_leaves_and_reaches_a_configuration_close_to_an_obstacle() {
+    let (_, _, _, _, high, low) = problems()
+        .into_iter()
+        .find(|p| p.0 == "high to low rope grasp" && p.1 == ArmId::Left)
+        .unwrap();
+    let arm = ArmId::Left;
+    let mut scene = PlanningScene::new(robot());
+    // A wall across the approach, just in front of the fingers, moved until 3 mm away.
+    let tcp = scene.robot().tcp_pose(arm, &high);
+    let z = tcp.rotation * Vector3::z();
+    let wall_at = |gap: f64| SceneBox {
+        pose: Isometry3::from_parts(
+            Translation3::from(tcp.translation.vector + z * (gap + 0.01)),
+            tcp.rotation,
+        ),
+        half_extents: Vector3::new(0.08, 0.08, 0.01),
+    };
+    scene.set_obstacles(vec![wall_at(0.05)]);
+    let c = scene.clearance_to(arm, &high, &[BodyKind::Obstacle]);
+    scene.set_obstacles(vec![wall_at(0.05 - (c.distance - 0.003))]);
+    let c = scene.clearance(arm, &high);
+    assert!(
+        (c.distance - 0.003).abs() < 5e-4 && c.other == Body::Obstacle { index: 0 },
+        "{c:?}"
+    );
+    for seed in 1..=3 {
+        let cfg = RrtConfig {
+            seed,
+            time_limit_s: Some(10.0),
+            ..RrtConfig::default()
+        };
+        for (start, goal) in [(&high, &low), (&low, &high)] {
+            let path = rrt_connect(&scene, arm, start, goal, &cfg)
+                .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+            assert_eq!((path.first(), path.last()), (Some(start), Some(goal)));
+            assert_path_free(&scene, arm, &path);
+        }
+    }
 }
 
 #[test]

@@ -14,17 +14,22 @@ use nalgebra::{Point3, Translation3, Vector3};
 use crate::context::SkillContext;
 use crate::pulling::node_support::{Seeds, skill_context};
 use crate::pulling::{Executor, Measured, Progress, Step, measure, scene};
-use crate::tumble::{TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite};
-use crate::tumbling::cartesian::{at_speed, ik_free_sorted, line_path, timed};
-use crate::tumbling::push::{PushReach, holder_samples, resample, rope_profile};
+use crate::tumble::{
+    PushSegment, RopeAction, TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite,
+};
+use crate::tumbling::cartesian::{at_speed, back_off, ik_free_sorted, line_path, timed};
+use crate::tumbling::push::{PushReach, holder_reach, resample, rope_profile};
 use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
+use crate::tumbling::tilt::measure_tilt;
 
 /// Rope given in each loosened state s_i′ (m of pulling rope).
 const LOOSEN_M: f64 = 0.015;
 /// Pushing points tried, from the tumbling plane toward the robot along the pivot edge (m).
 const PUSH_OFFSETS: [f64; 3] = [0.0, 0.06, 0.10];
-/// Most hand-overs before the push.
+/// Most hand-overs before each stretch of the push.
 const MAX_HAND_OVERS: usize = 3;
+/// Most stretches of one push.
+const MAX_SEGMENTS: usize = 4;
 /// The fingertip starts this far back from the first pushing point (m), the first that plans.
 const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
 
@@ -35,7 +40,12 @@ const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
 /// keeps it just taut at every instant (s_i), gives it `15 mm` in each loosened state (s_i′) and
 /// takes rope in or pays it out as the hook moves. If the pushing arm holds the rope, or the
 /// holding arm has no room to take the rope in along its line, the arms first hand the rope
-/// over (the holder lets go only once the taker holds).
+/// over (the holder lets go only once the taker holds). When the rope the push needs is more than
+/// any grasp can follow (a thick plate pays out more rope than an arm's stroke), the push goes in
+/// stretches: each ends at an instant where the rope alone holds the plate (gravity turns it
+/// toward the table, the plan's hold-only instants), the fingertip backs off, the arms re-grasp
+/// and the rest is planned again from the measured tilt; a stretch ending past the tipping tilt
+/// ends the push.
 ///
 /// - RUNNING while the arms move; SUCCESS once the push is done and the fingertip has backed
 ///   off: the plate then rests on its far bottom edge, held by the rope. The plan and the
@@ -73,12 +83,15 @@ struct Run {
     hand_max: f64,
     start_tilt: f64,
     hand_overs: usize,
-    /// The holder's rope profile (time s, rope taken in m) of the last plan its grasp could not
-    /// follow: the next holder's grasp is chosen so that it can.
-    profile: Option<Vec<(f64, f64)>>,
-    /// Planned when the arms are ready: (plan, pusher's push, holder's rope).
-    ready: Option<(TumblePlan, JointTrajectory, JointTrajectory, f64)>,
+    /// The rope the last plan needs that the holder's grasp could not follow: the next
+    /// holder's grasp is chosen to follow as much of it as it can.
+    need: Option<RopeNeed>,
+    /// Planned when the arms are ready.
+    ready: Option<Ready>,
     record: Option<TumbleRecord>,
+    /// The stretch being pushed: its last instant's tilt (rad) and press direction, and whether
+    /// more of the push follows it.
+    stretch: Option<(f64, Vector3<f64>, bool)>,
     seed: u64,
     /// Recent fingertip and rope-hand force readings (N), for the 0.1 s means the limits apply to.
     recent: std::collections::VecDeque<(f64, f64, f64)>,
@@ -157,16 +170,19 @@ impl Run {
             let pose = ctx.robot.tcp_pose(self.pusher, &m.q[self.pusher.index()]);
             let mut open = sc.clone();
             open.set_gripper_width(self.pusher, OPEN_WIDTH);
-            let (off, _) = line_path(
+            let away = back_off(
                 &open,
                 self.pusher,
-                &m.q[self.pusher.index()],
-                &pose,
-                &(pose.rotation * -Vector3::z()),
+                &[
+                    pose.rotation * -Vector3::z(),
+                    -Vector3::x(),
+                    -Vector3::z(),
+                    Vector3::z(),
+                ],
                 0.08,
-                0.01,
-            );
-            let away = timed(&at_speed(&off, 0.01, 0.08), 1.0)?;
+                0.05,
+                0.08,
+            )?;
             return Ok(Phase::Prepare(Executor::new(
                 ctx.robot.clone(),
                 vec![
@@ -184,27 +200,49 @@ impl Run {
                 self.hand_max,
             )));
         }
+        let full = self.plan_push(&sc, &m)?;
+        if ctx.viz.is_attached() {
+            ctx.viz.push_plan(&crate::viz::PushPlanView::from_plan(
+                &full.plan,
+                self.pusher,
+            ));
+        }
+        let need = RopeNeed::new(&full);
+        let holder_q = m.q[self.holder.index()];
+        let (mut rope, short) = holder_reach(&sc, self.holder, &holder_q, &guide, &full.profile);
+        let stop = need.stop_within(&rope);
+        let whole = full.plan.clone();
         let PlannedPush {
             plan,
             push,
             push_traj,
             profile,
-        } = self.plan_push(&sc, &m)?;
-        if ctx.viz.is_attached() {
-            ctx.viz
-                .push_plan(&crate::viz::PushPlanView::from_plan(&plan, self.pusher));
-        }
-        let taken = profile.iter().map(|p| p.1).fold(0.0, f64::max);
-        let holder_q = m.q[self.holder.index()];
-        let rope = match holder_samples(&sc, self.holder, &holder_q, &guide, &profile) {
-            Ok(r) => r,
-            Err(e) if self.hand_overs < MAX_HAND_OVERS => {
+            ..
+        } = match (short, stop) {
+            (None, _) => full,
+            // First re-grasp for the whole push; a grasp already chosen for it pushes as far as
+            // it can follow.
+            (Some(e), stop)
+                if (self.need.is_none() || stop.is_none()) && self.hand_overs < MAX_HAND_OVERS =>
+            {
                 tracing::info!(target: "hoist_skills", "TumblePush: {e}; handing the rope over first");
-                self.profile = Some(profile);
+                self.need = Some(need);
                 return self.hand_over(&sc, self.pusher, &guide, &hands);
             }
-            Err(e) => return Err(e),
+            (Some(e), Some(k)) => {
+                let cut = full.cut(k)?;
+                let end = cut.profile.last().map_or(0.0, |p| p.0);
+                rope.retain(|p| p.0 <= end + 1e-9);
+                tracing::info!(
+                    target: "hoist_skills",
+                    "TumblePush: {e}; pushing to {:.1}° first, where the rope alone holds the plate",
+                    cut.plan.instants[k].tilt.to_degrees()
+                );
+                cut
+            }
+            (Some(e), None) => return Err(e),
         };
+        let taken = profile.last().map_or(0.0, |p| p.1);
         let rope_traj = timed(&rope, 1.0).map_err(|e| format!("the rope hand: {e}"))?;
         // The approach: RRT-Connect to a pose behind the first pushing point, then straight on.
         let first = push[0].1;
@@ -222,20 +260,26 @@ impl Run {
                     let want = back - 0.004;
                     let (onto, covered) =
                         line_path(&closed, self.pusher, &pre, &pre_pose, &dir, want, 0.005);
-                    if covered >= want - 1e-6 {
-                        approach = Some((pre, onto));
+                    if covered < want - 1e-6 {
+                        continue;
+                    }
+                    // Onto the push's own first configuration, in time (the line may end on
+                    // another IK branch).
+                    let mut onto = onto;
+                    onto.push(first);
+                    if let Ok(press_in) = timed(&at_speed(&onto, 0.005, 0.03), 1.0) {
+                        approach = Some((pre, press_in));
                         break 'search;
                     }
                 }
             }
         }
-        let (pre, mut onto) = approach.ok_or_else(|| {
+        let (pre, press_in) = approach.ok_or_else(|| {
             format!(
                 "the {} arm cannot reach a pose behind the first pushing point",
                 self.pusher
             )
         })?;
-        onto.push(first);
         let config = RrtConfig {
             seed: self.seed,
             time_limit_s: Some(2.0),
@@ -250,8 +294,13 @@ impl Run {
         )
         .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
         let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
-        let press_in = timed(&at_speed(&onto, 0.005, 0.03), 1.0)?;
-        self.ready = Some((plan, push_traj, rope_traj, taken));
+        self.ready = Some(Ready {
+            plan,
+            whole,
+            push: push_traj,
+            rope: rope_traj,
+            taken,
+        });
         lock(&ctx)
             .gripper(self.pusher, GripperCommand::close())
             .map_err(|e| e.to_string())?;
@@ -323,6 +372,7 @@ impl Run {
         profile.iter_mut().for_each(|p| p.0 *= slow);
         Ok(PlannedPush {
             plan,
+            slow,
             push,
             push_traj,
             profile: resample(&profile, 0.1),
@@ -358,15 +408,19 @@ impl Run {
         let offsets = [
             0.20, 0.25, 0.15, 0.30, 0.10, 0.35, -0.15, -0.20, -0.25, -0.30, -0.35,
         ];
-        // The arm that holds through the push must follow the push's rope profile.
-        let profile = self.profile.as_deref().filter(|_| taker != self.pusher);
+        // The arm that holds through the push follows as much of the push's rope as it can.
+        let need = self.need.as_ref().filter(|_| taker != self.pusher);
         let follows = |scene: &hoist_robot::PlanningScene| {
-            let p = profile?;
-            holder_samples(scene, taker, scene.joints(taker), guide, p)
-                .ok()
-                .map(|_| 1.0)
+            let need = need?;
+            let (reached, _) =
+                holder_reach(scene, taker, scene.joints(taker), guide, &need.profile);
+            need.stop_within(&reached).map(|k| k as f64)
         };
-        let then: Option<Then<'_>> = profile.map(|_| &follows as Then<'_>);
+        let then: Option<Then<'_>> = need.map(|_| &follows as Then<'_>);
+        // Without a rope to follow the first grasp that plans does; with one, the grasp that
+        // follows it furthest (all of it ends the search).
+        let whole = need.map(|n| n.stops.last().map_or(0.0, |s| s.0 as f64));
+        let mut best: Option<crate::tumbling::rope_hands::TakeOver> = None;
         let mut last = String::new();
         for d in offsets {
             let (point, axis) = if d > 0.0 {
@@ -376,20 +430,34 @@ impl Run {
             };
             match take_over(sc, taker, &point, &axis, hands, then) {
                 Ok(t) => {
-                    return Ok(Phase::Prepare(Executor::new(
-                        self.ctx.robot.clone(),
-                        t.steps,
-                        self.hand_max,
-                    )));
+                    if best.as_ref().is_none_or(|b| t.score > b.score) {
+                        best = Some(t);
+                    }
+                    if whole.is_none_or(|w| best.as_ref().is_some_and(|b| b.score >= w)) {
+                        break;
+                    }
                 }
                 Err(e) => last = e,
             }
         }
-        Err(format!("hand-over before the push: {last}"))
+        match best {
+            Some(t) => Ok(Phase::Prepare(Executor::new(
+                self.ctx.robot.clone(),
+                t.steps,
+                self.hand_max,
+            ))),
+            None => Err(format!("hand-over before the push: {last}")),
+        }
     }
 
     fn start_push(&mut self) -> Result<(), String> {
-        let (plan, push, rope, taken) = self.ready.take().ok_or("no push planned")?;
+        let Ready {
+            plan,
+            whole,
+            push,
+            rope,
+            taken,
+        } = self.ready.take().ok_or("no push planned")?;
         let ctx = self.ctx.clone();
         let mut be = lock(&ctx);
         for (arm, traj) in [(self.pusher, push), (self.holder, rope)] {
@@ -406,13 +474,31 @@ impl Run {
             }
             be.execute(arm, traj).map_err(|e| e.to_string())?;
         }
-        let mut record = TumbleRecord::new(&plan);
-        record.pushing_arm = self.pusher.to_string();
-        record.holding_arm = self.holder.to_string();
-        record.rope_taken_mm = taken * 1e3;
-        record.hand_overs = self.hand_overs;
-        record.start_s = be.now_s();
-        self.record = Some(record);
+        let now = be.now_s();
+        let record = self.record.get_or_insert_with(|| {
+            let mut r = TumbleRecord::new(&whole);
+            r.pushing_arm = self.pusher.to_string();
+            r.holding_arm = self.holder.to_string();
+            r.start_s = now;
+            r
+        });
+        let (first, last) = (&plan.instants[0], plan.instants.last().expect("instants"));
+        record.segments.push(PushSegment {
+            start_tilt_deg: first.tilt.to_degrees(),
+            end_tilt_deg: last.tilt.to_degrees(),
+            holding_arm: self.holder.to_string(),
+            rope_taken_mm: taken * 1e3,
+            hand_overs: self.hand_overs,
+            start_s: now,
+            end_s: now,
+        });
+        record.rope_taken_mm += taken * 1e3;
+        record.hand_overs += self.hand_overs;
+        record.pushed_to_tilt_deg = last.tilt.to_degrees();
+        // A stretch cut short of the tipping tilt leaves more to push.
+        let more = plan.instants.len() < whole.instants.len()
+            && last.tilt < self.ctx.plate.model.tipping_tilt();
+        self.stretch = Some((last.tilt, last.press_direction, more));
         Ok(())
     }
 
@@ -491,6 +577,9 @@ impl Run {
         }
         if done {
             rec.end_s = be.now_s();
+            if let Some(seg) = rec.segments.last_mut() {
+                seg.end_s = rec.end_s;
+            }
         }
         Ok(done)
     }
@@ -498,39 +587,29 @@ impl Run {
     fn retreat(&mut self) -> Result<Phase, String> {
         let ctx = self.ctx.clone();
         let m = measure(&ctx.backend).map_err(|e| e.to_string())?;
-        let end_tilt = self
-            .record
-            .as_ref()
-            .map_or(self.start_tilt, |r| r.planned_end_tilt_deg.to_radians());
+        let (end_tilt, press) = self
+            .stretch
+            .map_or((self.start_tilt, Vector3::zeros()), |s| (s.0, s.1));
         let mut sc = scene(&ctx, &m, end_tilt);
         sc.set_plate(None);
         let q = m.q[self.pusher.index()];
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
-        // Whichever goes furthest of: back along the tool, away from the face it pushed, toward
-        // the robot, up — at the end of a push the wrist can be near a singularity on some.
-        let press = self
-            .record
-            .as_ref()
-            .and_then(|r| r.plan.instants.last())
-            .map_or(Vector3::zeros(), |p| p.press_direction);
-        let off = [
+        // Furthest first of: back along the tool, away from the face it pushed, toward the
+        // robot, up — at the end of a push the wrist can be near a singularity on some.
+        let mut dirs: Vec<(f64, Vector3<f64>)> = [
             pose.rotation * -Vector3::z(),
             -press,
             -Vector3::x(),
             Vector3::z(),
         ]
-        .iter()
+        .into_iter()
         .filter(|d| d.norm() > 0.5)
-        .map(|d| line_path(&sc, self.pusher, &q, &pose, d, 0.10, 0.01))
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .filter(|(_, covered)| *covered >= 0.02);
-        let Some((off, _)) = off else {
-            return Err(format!(
-                "the {} fingertip cannot back off the plate",
-                self.pusher
-            ));
-        };
-        let away = timed(&at_speed(&off, 0.01, 0.05), 1.0)?;
+        .map(|d| (line_path(&sc, self.pusher, &q, &pose, &d, 0.10, 0.01).1, d))
+        .collect();
+        dirs.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let dirs: Vec<_> = dirs.into_iter().map(|d| d.1).collect();
+        let away = back_off(&sc, self.pusher, &dirs, 0.10, 0.02, 0.05)
+            .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
         Ok(Phase::Retreat(Executor::new(
             ctx.robot.clone(),
             vec![Step::Move {
@@ -574,7 +653,10 @@ impl Run {
                             self.start_push()?;
                             self.phase = Phase::Push;
                         }
-                        Phase::Retreat(_) => return Ok(true),
+                        Phase::Retreat(_) => match self.next_stretch()? {
+                            Some(phase) => self.phase = phase,
+                            None => return Ok(true),
+                        },
                         Phase::Push => unreachable!("matched above"),
                     }
                 }
@@ -586,6 +668,32 @@ impl Run {
                 }
             }
         }
+    }
+
+    /// After a stretch: the next one planned from the measured tilt, or `None` when the push is
+    /// done (the last stretch ended past the tipping tilt, or the plate is past it).
+    fn next_stretch(&mut self) -> Result<Option<Phase>, String> {
+        let Some((end, _, true)) = self.stretch else {
+            return Ok(None);
+        };
+        let stretches = self.record.as_ref().map_or(0, |r| r.segments.len());
+        if stretches >= MAX_SEGMENTS {
+            return Err(format!(
+                "the push is not done after {MAX_SEGMENTS} stretches (at {:.1}°)",
+                end.to_degrees()
+            ));
+        }
+        let tilt = measure_tilt(&self.ctx, end, self.seed.wrapping_add(stretches as u64))
+            .map_err(|e| format!("after a stretch of the push: {e}"))?;
+        if tilt >= self.ctx.plate.model.tipping_tilt() {
+            return Ok(None);
+        }
+        self.start_tilt = tilt;
+        self.need = None;
+        self.hand_overs = 0;
+        self.recent.clear();
+        self.stretch = None;
+        self.plan_next().map(Some)
     }
 
     fn halt(&mut self) {
@@ -629,9 +737,10 @@ impl StatefulAction for TumblePush {
             hand_max: t.get_input("hand_force_max_n")?,
             start_tilt: tilt_deg.to_radians(),
             hand_overs: 0,
-            profile: None,
+            need: None,
             ready: None,
             record: None,
+            stretch: None,
             seed,
             recent: Default::default(),
         };
@@ -652,7 +761,7 @@ impl StatefulAction for TumblePush {
             Ok(true) => {
                 let mut run = self.run.take().expect("checked above");
                 run.write_record();
-                let end = run.record.as_ref().map_or(0.0, |r| r.planned_end_tilt_deg);
+                let end = run.record.as_ref().map_or(0.0, |r| r.pushed_to_tilt_deg);
                 if let Some(r) = &run.record {
                     tracing::info!(
                         target: "hoist_skills",
@@ -689,9 +798,71 @@ type Samples = Vec<(f64, Joints)>;
 /// A planned push (see `Run::plan_push`).
 struct PlannedPush {
     plan: TumblePlan,
+    /// The push's pace: the plan's times × this.
+    slow: f64,
     push: Samples,
     push_traj: JointTrajectory,
     profile: Vec<(f64, f64)>,
+}
+
+impl PlannedPush {
+    /// The time (s) of instant `k`.
+    fn time_of(&self, k: usize) -> f64 {
+        k as f64 * self.plan.settings.dt * self.slow
+    }
+
+    /// The push up to instant `k` only.
+    fn cut(mut self, k: usize) -> Result<PlannedPush, String> {
+        let end = self.time_of(k) + 1e-6;
+        self.plan.instants.truncate(k + 1);
+        self.push.retain(|p| p.0 <= end);
+        self.profile.retain(|p| p.0 <= end);
+        self.push_traj = timed(&self.push, 1.0).map_err(|e| format!("the push: {e}"))?;
+        Ok(self)
+    }
+}
+
+/// What the holding arm must follow through a push: the rope profile (time s, rope taken in m)
+/// and the instants the push may stop at with their times — where the rope alone holds the
+/// plate (the plan's hold-only instants: gravity turns it toward the table) and the last.
+struct RopeNeed {
+    profile: Vec<(f64, f64)>,
+    stops: Vec<(usize, f64)>,
+}
+
+impl RopeNeed {
+    fn new(p: &PlannedPush) -> RopeNeed {
+        let last = p.plan.instants.len() - 1;
+        let stops = (1..=last)
+            .filter(|&k| k == last || p.plan.instants[k].rope == RopeAction::HoldOnly)
+            .map(|k| (k, p.time_of(k)))
+            .collect();
+        RopeNeed {
+            profile: p.profile.clone(),
+            stops,
+        }
+    }
+
+    /// The last instant the push may stop at that a holder reaching `reached` of the profile
+    /// gets to.
+    fn stop_within(&self, reached: &[(f64, Joints)]) -> Option<usize> {
+        let t = reached.last()?.0;
+        self.stops
+            .iter()
+            .rev()
+            .find(|s| s.1 <= t + 1e-6)
+            .map(|s| s.0)
+    }
+}
+
+/// A push ready to start once the fingertip is on the face: this stretch's plan, the whole
+/// plan it is part of, both arms' trajectories and the rope the holder takes in (m).
+struct Ready {
+    plan: TumblePlan,
+    whole: TumblePlan,
+    push: JointTrajectory,
+    rope: JointTrajectory,
+    taken: f64,
 }
 
 /// The push timed at the plan's pace, or slowed down (×1.5, ×2, ×3) where that would drive a
@@ -708,4 +879,102 @@ fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), Str
         }
     }
     Err(format!("{last} even three times slower"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tumble::PlateModel;
+
+    /// The stainless box's push, paced ×2, with the fingertip's samples standing in place (only
+    /// their times matter here).
+    fn stainless_push() -> PlannedPush {
+        let plate = PlateModel::stainless();
+        let site = TumbleSite::hooked_edge_under_pin(Point3::new(0.58, 0.37, 2.5), 1.094, plate.h)
+            .unwrap();
+        let mut planner = TumblePlanner::new(TumbleSettings::default()).unwrap();
+        let plan = planner.plan(&plate, &site, 49f64.to_radians()).unwrap();
+        let slow = 2.0;
+        let end = (plan.instants.len() - 1) as f64 * plan.settings.dt * slow;
+        let push: Samples = (0..=(end * 10.0).round() as usize)
+            .map(|k| (k as f64 * 0.1, [0.0; 6]))
+            .collect();
+        let mut profile = rope_profile(&plan, 4.0, LOOSEN_M);
+        profile.iter_mut().for_each(|p| p.0 *= slow);
+        PlannedPush {
+            push_traj: timed(&push, 1.0).unwrap(),
+            push,
+            profile: resample(&profile, 0.1),
+            slow,
+            plan,
+        }
+    }
+
+    /// The push may stop where the rope alone holds the box — the hold-only instants between
+    /// the com crossing the near edge and the upright pose, those past the tipping tilt — and
+    /// at its end; a holder that follows part of the rope gets to the last such stop it reaches.
+    #[test]
+    fn a_push_stops_only_where_the_rope_alone_holds_the_plate() {
+        let p = stainless_push();
+        let need = RopeNeed::new(&p);
+        let last = p.plan.instants.len() - 1;
+        let tipping = PlateModel::stainless().tipping_tilt();
+        let hold_only: Vec<usize> = (1..last)
+            .filter(|&k| p.plan.instants[k].rope == RopeAction::HoldOnly)
+            .collect();
+        let stops: Vec<usize> = need.stops.iter().map(|s| s.0).collect();
+        assert_eq!(stops[..stops.len() - 1], hold_only[..]);
+        assert_eq!(stops.last(), Some(&last));
+        let tilt = |k: usize| p.plan.instants[k].tilt;
+        assert!(
+            stops.iter().any(|&k| tilt(k) < std::f64::consts::FRAC_PI_2),
+            "{stops:?}"
+        );
+        assert!(
+            stops.iter().any(|&k| tilt(k) > tipping && k < last),
+            "{stops:?}"
+        );
+        for &(k, t) in &need.stops {
+            assert!((t - k as f64 * 2.0).abs() < 1e-9, "instant {k} at {t} s");
+        }
+        let reached = |t: f64| -> Vec<(f64, Joints)> {
+            p.profile
+                .iter()
+                .filter(|s| s.0 <= t)
+                .map(|s| (s.0, [0.0; 6]))
+                .collect()
+        };
+        let first = stops[0];
+        assert_eq!(need.stop_within(&reached(p.time_of(first) - 0.2)), None);
+        assert_eq!(
+            need.stop_within(&reached(p.time_of(first) + 0.05)),
+            Some(first)
+        );
+        assert_eq!(
+            need.stop_within(&reached(p.time_of(stops[1]))),
+            Some(stops[1])
+        );
+        assert_eq!(need.stop_within(&reached(f64::INFINITY)), Some(last));
+        assert_eq!(need.stop_within(&[]), None);
+    }
+
+    /// A push cut at an instant ends there: its plan, the fingertip's samples and the rope all
+    /// end at that instant's time.
+    #[test]
+    fn a_cut_push_ends_at_its_instant() {
+        let p = stainless_push();
+        let k = RopeNeed::new(&p).stops[0].0;
+        let end = p.time_of(k);
+        let whole = p.plan.instants.len();
+        let cut = p.cut(k).unwrap();
+        assert_eq!(cut.plan.instants.len(), k + 1);
+        assert!(k + 1 < whole);
+        for (what, t) in [
+            ("profile", cut.profile.last().unwrap().0),
+            ("push", cut.push.last().unwrap().0),
+            ("trajectory", cut.push_traj.duration_s()),
+        ] {
+            assert!((t - end).abs() < 1e-6, "{what} ends at {t} s, not {end} s");
+        }
+    }
 }

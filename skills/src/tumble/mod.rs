@@ -113,7 +113,7 @@ pub use plan::{PushInstant, RopeAction, TumblePlan, TumbleReport, TumbleReportPo
 pub use planner::{PushCandidate, TumblePlanner, plan_tumble};
 pub use plate::{ComPosition, HookCorner, PlateModel};
 pub use pose::{ContactEdge, PlatePose, cross2};
-pub use record::{ReturnRecord, TumbleRecord};
+pub use record::{PushSegment, ReturnRecord, TumbleRecord};
 pub use sequence::{Blocked, Sequence, SequenceProblem};
 pub use settings::TumbleSettings;
 pub use site::TumbleSite;

@@ -21,14 +21,20 @@ pub struct TumbleRecord {
     pub start_tilt_deg: f64,
     /// Tilt of the last planned instant (deg).
     pub planned_end_tilt_deg: f64,
+    /// Tilt of the last instant pushed to (deg): the planned end, or an earlier instant past the
+    /// tipping tilt where the rope alone holds the plate.
+    pub pushed_to_tilt_deg: f64,
+    /// The push as carried out, one entry per stretch a holding grasp could follow (more than
+    /// one when the rope the plate needs exceeds one arm's stroke: a thick plate).
+    pub segments: Vec<PushSegment>,
     /// Largest fingertip force measured by the pushing arm's wrist sensor while pushing (N, mean
     /// over 0.1 s).
     pub measured_max_push_force_n: f64,
     /// Largest hand force of the holding arm while the push ran (N, mean over 0.1 s).
     pub measured_max_hand_force_n: f64,
-    /// Rope the holding arm took in (+) or paid out (−) over the push, planned (mm).
+    /// Rope the holding arms took in (+) or paid out (−) over the push, planned (mm).
     pub rope_taken_mm: f64,
-    /// Hand-overs before the push so that the holding arm had room to take rope in.
+    /// Hand-overs before the push (all stretches) so that the holding arm could follow the rope.
     pub hand_overs: usize,
     /// Back-end clock at the start and end of the push (s).
     pub start_s: f64,
@@ -38,6 +44,22 @@ pub struct TumbleRecord {
     /// The return, once ReturnRope ran.
     #[serde(rename = "return")]
     pub return_rope: Option<ReturnRecord>,
+}
+
+/// One stretch of the push: from a measured tilt to an instant where the rope alone holds the
+/// plate, with one holding grasp.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PushSegment {
+    pub start_tilt_deg: f64,
+    pub end_tilt_deg: f64,
+    pub holding_arm: String,
+    /// Rope the holding arm took in (+) or paid out (−), planned (mm).
+    pub rope_taken_mm: f64,
+    /// Hand-overs before this stretch.
+    pub hand_overs: usize,
+    /// Back-end clock at the start and end (s).
+    pub start_s: f64,
+    pub end_s: f64,
 }
 
 /// What ReturnRope did.
@@ -67,6 +89,8 @@ impl TumbleRecord {
             holding_arm: String::new(),
             start_tilt_deg: plan.instants.first().map_or(0.0, |p| p.tilt.to_degrees()),
             planned_end_tilt_deg: plan.instants.last().map_or(0.0, |p| p.tilt.to_degrees()),
+            pushed_to_tilt_deg: 0.0,
+            segments: Vec::new(),
             measured_max_push_force_n: 0.0,
             measured_max_hand_force_n: 0.0,
             rope_taken_mm: 0.0,

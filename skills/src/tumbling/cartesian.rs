@@ -153,6 +153,35 @@ pub fn at_speed(path: &[Joints], spacing: f64, speed: f64) -> Vec<(f64, Joints)>
     out
 }
 
+/// The TCP backed off from where `arm` is along the first of `directions` it can move at least
+/// `min` m along (up to `length`), timed at `speed` m/s — or at a third of it where a joint
+/// needs that (near a singularity a small step of the tool is a large one of the wrist).
+pub fn back_off(
+    scene: &PlanningScene,
+    arm: ArmId,
+    directions: &[Vector3<f64>],
+    length: f64,
+    min: f64,
+    speed: f64,
+) -> Result<JointTrajectory, String> {
+    let q0 = *scene.joints(arm);
+    let pose = scene.robot().tcp_pose(arm, &q0);
+    let mut last = format!("the {arm} hand cannot back off {:.0} mm", min * 1e3);
+    for d in directions.iter().filter(|d| d.norm() > 0.5) {
+        let (path, covered) = line_path(scene, arm, &q0, &pose, &d.normalize(), length, 0.01);
+        if covered < min {
+            continue;
+        }
+        for v in [speed, speed / 3.0] {
+            match timed(&at_speed(&path, 0.01, v), 1.0) {
+                Ok(t) => return Ok(t),
+                Err(e) => last = format!("the {arm} hand's back-off: {e}"),
+            }
+        }
+    }
+    Err(last)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -357,17 +357,18 @@ pub fn resample(profile: &[(f64, f64)], period: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The holding arm's configurations along `profile`: its TCP moved along the rope's line away
-/// from the guide sheave by the rope taken in (toward it when paying out), orientation kept,
-/// each clear of the robot frame, the table, obstacles and itself in `scene` (the other arm
-/// pushes elsewhere; the plate stands apart from the rope).
-pub fn holder_samples(
+/// How far the holding arm can follow `profile`: its TCP moved along the rope's line away from
+/// the guide sheave by the rope taken in (toward it when paying out), orientation kept, each
+/// configuration clear of the robot frame, the table, obstacles and itself in `scene` (the other
+/// arm pushes elsewhere; the plate stands apart from the rope). Returns the configurations up to
+/// the first it cannot reach, and why not (`None` if it follows the whole profile).
+pub fn holder_reach(
     scene: &PlanningScene,
     arm: ArmId,
     q0: &Joints,
     guide: &Point3<f64>,
     profile: &[(f64, f64)],
-) -> Result<Vec<(f64, Joints)>, String> {
+) -> (Vec<(f64, Joints)>, Option<String>) {
     let robot = scene.robot();
     let start = robot.tcp_pose(arm, q0);
     let away = (Point3::from(start.translation.vector) - guide).normalize();
@@ -382,18 +383,17 @@ pub fn holder_samples(
     };
     for &(t, s) in profile {
         let pose = Translation3::from(away * s) * start;
-        let q = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP).ok_or_else(|| fails(s, ""))?;
+        let Some(q) = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP) else {
+            return (out, Some(fails(s, "")));
+        };
         if let Err(c) = scene.check_without_other_arm(arm, &q) {
-            return Err(fails(
-                s,
-                &format!(" ({} would touch {:?})", c.link, c.other),
-            ));
+            let why = format!(" ({} would touch {:?})", c.link, c.other);
+            return (out, Some(fails(s, &why)));
         }
-
         out.push((t, q));
         prev = q;
     }
-    Ok(out)
+    (out, None)
 }
 
 fn max_change(a: &Joints, b: &Joints) -> f64 {

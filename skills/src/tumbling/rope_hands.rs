@@ -243,8 +243,24 @@ pub fn take_over(
         ..RrtConfig::default()
     };
     for c in candidates {
-        let Ok(path) = rrt_connect(&open_scene, taker, &q_taker, &c.q_pre, &config) else {
-            continue;
+        let path = match rrt_connect(&open_scene, taker, &q_taker, &c.q_pre, &config) {
+            Ok(p) => p,
+            Err(e) => {
+                let c0 = open_scene.clearance(taker, &q_taker);
+                let c1 = open_scene.clearance(taker, &c.q_pre);
+                tracing::debug!(
+                    target: "hoist_skills",
+                    "take-over by the {taker} arm at {at}: {e}; clearance at the start {:.1} mm \
+                     ({} to {:?}), at the pre-grasp {:.1} mm ({} to {:?})",
+                    c0.distance * 1e3,
+                    c0.link,
+                    c0.other,
+                    c1.distance * 1e3,
+                    c1.link,
+                    c1.other
+                );
+                continue;
+            }
         };
         let Ok(transfer) = time_parameterize(&path, s.speed_scale) else {
             continue;
