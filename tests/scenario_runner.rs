@@ -101,3 +101,15 @@ fn shipped_scenarios_pass() {
         );
     }
 }
+
+/// Paper §V-B.3 in the simulator: a slippery fingertip (μ1 = 0.05) on the three plates, and the
+/// acrylic board with its com at the quarter point or hooked at its other corner, flip; the
+/// plywood board (quarter com, other corner) and the stainless box (other corner) fail before
+/// the push, saying why — past its balance the rope pulls the plate forward too and it topples —
+/// with the rope still held.
+#[test]
+fn the_paper_tumbling_variants_flip_or_explain() {
+    let (code, out, err) = hoist(&["test", "tests/fixtures/variants", "--jobs", "2"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_eq!(out.lines().last(), Some("8 passed, 0 failed"), "{out}");
+}

@@ -32,6 +32,8 @@ const MAX_HAND_OVERS: usize = 3;
 const MAX_SEGMENTS: usize = 4;
 /// The fingertip starts this far back from the first pushing point (m), the first that plans.
 const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
+/// Poses behind the first pushing point the approach is planned to, at most.
+const MAX_APPROACHES: usize = 4;
 
 /// TumblePush: pushes the plate over from its measured tilt `tilt_deg`. The optimal sliding push
 /// (force problems per instant with clarabel, the sequence by dynamic programming under the
@@ -252,7 +254,7 @@ impl Run {
         closed.set_gripper_width(self.pusher, 0.0);
         // Behind the first point along the tool's axis or the face normal, as far as it goes.
         let tool_z = tcp.rotation * Vector3::z();
-        let mut approach = None;
+        let mut approaches = Vec::new();
         'search: for back in PRE_PUSH_M {
             for dir in [tool_z, press] {
                 let pre_pose = Translation3::from(-dir * back) * tcp;
@@ -268,31 +270,61 @@ impl Run {
                     let mut onto = onto;
                     onto.push(first);
                     if let Ok(press_in) = timed(&at_speed(&onto, 0.005, 0.03), 1.0) {
-                        approach = Some((pre, press_in));
-                        break 'search;
+                        approaches.push((pre, press_in));
+                        if approaches.len() == MAX_APPROACHES {
+                            break 'search;
+                        }
                     }
                 }
             }
         }
-        let (pre, press_in) = approach.ok_or_else(|| {
-            format!(
+        if approaches.is_empty() {
+            return Err(format!(
                 "the {} arm cannot reach a pose behind the first pushing point",
+                self.pusher
+            ));
+        }
+        // RRT-Connect to the first pose behind the face it reaches, the nearest first.
+        let q_now = m.q[self.pusher.index()];
+        let mut found = None;
+        let mut last = String::new();
+        for (k, (pre, press_in)) in approaches.iter().enumerate() {
+            let config = RrtConfig {
+                seed: self.seed,
+                time_limit_s: Some(if k == 0 { 2.0 } else { 1.0 }),
+                ..RrtConfig::default()
+            };
+            match rrt_connect(&closed, self.pusher, &q_now, pre, &config) {
+                Ok(path) => {
+                    found = Some((path, press_in.clone()));
+                    break;
+                }
+                Err(e) => {
+                    let (c0, c1) = (
+                        closed.clearance(self.pusher, &q_now),
+                        closed.clearance(self.pusher, pre),
+                    );
+                    tracing::debug!(
+                        target: "hoist_skills",
+                        "TumblePush approach: {e}; clearance at the start {:.1} mm ({} to {:?}), \
+                         behind the face {:.1} mm ({} to {:?})",
+                        c0.distance * 1e3,
+                        c0.link,
+                        c0.other,
+                        c1.distance * 1e3,
+                        c1.link,
+                        c1.other
+                    );
+                    last = e.to_string();
+                }
+            }
+        }
+        let (path, press_in) = found.ok_or_else(|| {
+            format!(
+                "the {} arm: no path to the pushing face: {last}",
                 self.pusher
             )
         })?;
-        let config = RrtConfig {
-            seed: self.seed,
-            time_limit_s: Some(2.0),
-            ..RrtConfig::default()
-        };
-        let path = rrt_connect(
-            &closed,
-            self.pusher,
-            &m.q[self.pusher.index()],
-            &pre,
-            &config,
-        )
-        .map_err(|e| format!("the {} arm: no path to the pushing face: {e}", self.pusher))?;
         let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
         self.ready = Some(Ready {
             plan,
