@@ -291,7 +291,8 @@ impl Run {
         for (k, (pre, press_in)) in approaches.iter().enumerate() {
             let config = RrtConfig {
                 seed: self.seed,
-                time_limit_s: Some(if k == 0 { 2.0 } else { 1.0 }),
+                // An iteration budget, not a time limit: the run stays reproducible.
+                max_iterations: if k == 0 { 8000 } else { 4000 },
                 ..RrtConfig::default()
             };
             match rrt_connect(&closed, self.pusher, &q_now, pre, &config) {

@@ -13,6 +13,9 @@ use crate::pulling::Step;
 
 /// The gripper's opening while it approaches the rope (m).
 pub const OPEN_WIDTH: f64 = 0.085;
+/// A released hand backs off to where it is at least this clear of everything (m), if it can:
+/// RRT-Connect's edges ask half its 20 mm resolution of clearance.
+const OFF_CLEARANCE: f64 = 0.010;
 
 /// Settings of the rounds.
 #[derive(Clone, Copy, Debug)]
@@ -163,7 +166,9 @@ pub fn take_over(
             held.set_gripper_width(holder, OPEN_WIDTH);
             let own_side = Vector3::y() * robot.base(holder).translation.y.signum();
             let to_base = robot.base(holder).translation.vector - h_pose.translation.vector;
-            let off = [
+            // Of those that go 50 mm, the first that ends clear of everything by the planner's
+            // edge clearance: an arm left closer has a hard time moving off again.
+            let mut offs = [
                 h_pose.rotation * -Vector3::z(),
                 -Vector3::x(),
                 -Vector3::z(),
@@ -171,15 +176,24 @@ pub fn take_over(
                 own_side,
                 Vector3::z(),
             ]
-            .iter()
+            .into_iter()
             .enumerate()
             .map(|(k, d)| {
                 (
                     k,
-                    line_path(&held, holder, &q_holder, &h_pose, d, 0.10, 0.01),
+                    line_path(&held, holder, &q_holder, &h_pose, &d, 0.10, 0.01),
                 )
             })
-            .find(|(_, (_, len))| *len >= 0.05);
+            .filter(|(_, (_, len))| *len >= 0.05);
+            let first = offs.next();
+            let clear = |(_, (path, _)): &(usize, (Vec<Joints>, f64))| {
+                let end = path.last().expect("q_holder");
+                held.clearance(holder, end).distance >= OFF_CLEARANCE
+            };
+            let off = match first {
+                Some(f) if !clear(&f) => offs.find(clear).or(Some(f)),
+                f => f,
+            };
             let Some((off_dir, (off, _))) = off else {
                 blocked_off += 1;
                 continue;
@@ -239,7 +253,8 @@ pub fn take_over(
     });
     let config = RrtConfig {
         seed: s.seed,
-        time_limit_s: Some(0.5),
+        // An iteration budget, not a time limit: the run stays reproducible.
+        max_iterations: 6000,
         ..RrtConfig::default()
     };
     for c in candidates {
