@@ -108,6 +108,9 @@ pub struct World {
     pub pad_colliders: [[ColliderHandle; 2]; 2],
     collector: ChannelEventCollector,
     collisions: Receiver<CollisionEvent>,
+    /// Pairs within rapier's contact prediction distance (a collision event started) that have
+    /// not touched yet: rapier reports a pair as colliding as soon as it is about to touch.
+    near: std::collections::HashSet<(ColliderHandle, ColliderHandle)>,
     _forces: Receiver<ContactForceEvent>,
     _tears: Receiver<SoftBodyTearEvent>,
 }
@@ -254,6 +257,7 @@ impl World {
             pad_colliders,
             collector: ChannelEventCollector::new(cs, fs, ts),
             collisions,
+            near: Default::default(),
             _forces: forces,
             _tears: tears,
         }
@@ -266,21 +270,34 @@ impl World {
         self.drain_started()
     }
 
-    fn drain_started(&self) -> Vec<(Tag, Tag)> {
-        let mut started = Vec::new();
+    /// The pairs that started touching — a contact point at zero distance or closer — since
+    /// the last call, each once until the pair separates again.
+    fn drain_started(&mut self) -> Vec<(Tag, Tag)> {
         while let Ok(ev) = self.collisions.try_recv() {
-            if let CollisionEvent::Started(a, b, _) = ev {
-                let tag = |h: ColliderHandle| {
-                    self.pw
-                        .colliders
-                        .get(h)
-                        .and_then(|c| Tag::decode(c.user_data))
-                };
-                if let (Some(ta), Some(tb)) = (tag(a), tag(b)) {
-                    started.push((ta, tb));
+            match ev {
+                CollisionEvent::Started(a, b, _) => {
+                    self.near.insert((a, b));
+                }
+                CollisionEvent::Stopped(a, b, _) => {
+                    self.near.remove(&(a, b));
+                    self.near.remove(&(b, a));
                 }
             }
         }
+        let pw = &self.pw;
+        let tag = |h: ColliderHandle| pw.colliders.get(h).and_then(|c| Tag::decode(c.user_data));
+        let mut started = Vec::new();
+        self.near.retain(|&(a, b)| {
+            let touching = pw
+                .narrow_phase
+                .contact_pair(a, b)
+                .and_then(|p| p.find_deepest_contact())
+                .is_some_and(|(_, c)| c.dist <= 0.0);
+            if touching && let (Some(ta), Some(tb)) = (tag(a), tag(b)) {
+                started.push((ta, tb));
+            }
+            !touching
+        });
         started
     }
 

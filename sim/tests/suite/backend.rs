@@ -333,6 +333,36 @@ fn an_arm_driven_into_the_table_is_recorded() {
     );
 }
 
+/// An arm that comes within a fraction of a millimetre of the table — inside rapier's contact
+/// prediction distance — without touching it is not a collision; one more millimetre down is.
+#[test]
+fn an_arm_just_short_of_the_table_is_no_contact() {
+    let cfg = SimConfig::default();
+    let robot = std::sync::Arc::new(Robot::new(cfg.layout.clone()).unwrap());
+    let mut s = sim(cfg);
+    let home = s.joint_state(ArmId::Left).unwrap().q;
+    let scene = hoist_robot::PlanningScene::new(robot.clone());
+    let gap = scene
+        .clearance_to(ArmId::Left, &home, &[hoist_robot::BodyKind::Table])
+        .distance;
+    let lowered = |by: f64| {
+        let mut pose = robot.tcp_pose(ArmId::Left, &home);
+        pose.translation.z -= by;
+        robot.ik_tcp(ArmId::Left, &pose).nearest(&home).unwrap()
+    };
+    let contacts = |s: &Sim| {
+        s.events()
+            .iter()
+            .filter(|e| matches!(e, SimEvent::ArmContact { .. }))
+            .count()
+    };
+    move_joints(&mut s, ArmId::Left, lowered(gap - 0.0001));
+    s.advance(0.5).unwrap();
+    assert_eq!(contacts(&s), 0, "{:?}", s.events());
+    move_joints(&mut s, ArmId::Left, lowered(gap + 0.005));
+    assert!(contacts(&s) >= 1, "{:?}", s.events());
+}
+
 #[test]
 fn taking_a_freed_hand_back_to_its_arm_is_no_collision() {
     let mut s = sim(SimConfig::default());

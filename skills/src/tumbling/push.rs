@@ -11,7 +11,7 @@ use std::collections::HashMap;
 
 use hoist_robot::ik::{joint_distance_sq, wrap_near};
 use hoist_robot::ur3e::within_limits;
-use hoist_robot::{ArmId, Joints, PlanningScene, Robot};
+use hoist_robot::{ArmId, Body, Joints, PlanningScene, Robot};
 use nalgebra::{
     Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector2, Vector3,
 };
@@ -289,6 +289,7 @@ impl PushReach {
         )
         .unwrap_or(keys[0].q);
         let mut out = vec![(0.0, q0)];
+        let mut tilts = vec![p0.tilt];
         for i in 1..plan.instants.len() {
             let (a, b) = (&plan.instants[i - 1], &plan.instants[i]);
             for k in 1..=SUBSTEPS {
@@ -304,9 +305,31 @@ impl PushReach {
                     std::array::from_fn(|j| keys[i - 1].q[j] + s * (qb[j] - keys[i - 1].q[j]))
                 });
                 out.push((t, q));
+                tilts.push(tilt);
+            }
+        }
+        // Between the checked instants too, only the pads may touch the plate.
+        for (&(t, q), &tilt) in out.iter().zip(&tilts) {
+            self.set_plate(tilt);
+            if let Some(c) = self.touch_besides_pads(&q) {
+                return Err(format!(
+                    "the {} arm's {} would touch {:?} {t:.1} s into the push ({:.1}°)",
+                    self.arm,
+                    c.link,
+                    c.other,
+                    tilt.to_degrees()
+                ));
             }
         }
         Ok(out)
+    }
+
+    /// A collision of the pushing arm at `q` other than its pads on the plate.
+    fn touch_besides_pads(&self, q: &Joints) -> Option<hoist_robot::Collision> {
+        self.scene
+            .collisions(self.arm, q)
+            .into_iter()
+            .find(|c| !(c.other == Body::Plate && c.link.ends_with("_pad")))
     }
 
     /// The TCP pose of the first instant's configuration.
