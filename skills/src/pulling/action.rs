@@ -361,7 +361,12 @@ fn plan_pairs(
                 break;
             }
             tries += 1;
-            match plan_candidate(inp, arm, mode, held, pair, g, tries as u64, &mut approaches) {
+            let have_fallback = fallback.is_some();
+            let attempt = Attempt {
+                number: tries as u64,
+                have_fallback,
+            };
+            match plan_candidate(inp, arm, mode, held, pair, g, attempt, &mut approaches) {
                 Ok((c, handed_over)) => {
                     if handed_over {
                         return Ok(ActionPlan {
@@ -408,6 +413,14 @@ fn plan_pairs(
     })
 }
 
+/// Which try a candidate is, and whether a pull the other arm cannot take over is kept already
+/// (then another such pull is not planned in full).
+#[derive(Clone, Copy)]
+struct Attempt {
+    number: u64,
+    have_fallback: bool,
+}
+
 /// Approaches planned so far, by (grasp, IK branch) of the initial pulling pose.
 type Approaches = BTreeMap<(u16, u8), Result<super::motion::Approach, MotionFailure>>;
 
@@ -421,7 +434,7 @@ fn plan_candidate(
     held: bool,
     pair: &InitGoalPair,
     g: &SharedGraspPlan,
-    attempt: u64,
+    attempt: Attempt,
     approaches: &mut Approaches,
 ) -> Result<(Candidate, bool), MotionFailure> {
     let ctx = inp.ctx;
@@ -437,7 +450,7 @@ fn plan_candidate(
     let seed = inp
         .seed
         .wrapping_mul(1_000_003)
-        .wrapping_add(attempt * 7919);
+        .wrapping_add(attempt.number * 7919);
 
     // The pull, shortened by the prediction (paper eq. changepullinglength).
     let d = inp.prediction.map_or(pair.pull_m, |p| p.limit(pair.pull_m));
@@ -453,12 +466,50 @@ fn plan_candidate(
     let predicted = inp.prediction.map(|p| p.predict_deg(d));
     let tilt_later = predicted.map_or(inp.tilt, f64::to_radians).max(inp.tilt);
 
+    let closed = rope_width(inp);
+    let last = predicted
+        .zip(inp.prediction)
+        .is_some_and(|(p, pr)| p >= pr.threshold_deg - s.last_pull_margin_deg);
+    // The pull, with the plate at its tilt now and at its predicted tilt.
+    let lifted_scenes = |sc: &PlanningScene| -> Vec<PlanningScene> {
+        let mut mid = sc.clone();
+        mid.set_plate(Some(ctx.plate.box_at(0.5 * (inp.tilt + tilt_later))));
+        let mut end = sc.clone();
+        end.set_plate(Some(ctx.plate.box_at(tilt_later)));
+        vec![mid, end]
+    };
+    // Yes²: the other arm (free by now) is in the way of the lifted plate: move it first.
+    let other_hit_by_plate = |sc: &PlanningScene, q: &Joints| {
+        lifted_scenes(sc).iter().any(|l| l.check(other, q).is_err())
+    };
+    // Before the approach's RRT, the cheap parts from the initial pulling pose it ends at, when
+    // the other arm stays where it is: a pull that collides is not worth an approach, nor is
+    // one the other arm could not take over when such a pull is kept already.
+    if !held && !m.holds[o] {
+        let mut pre = scene(ctx, m, inp.tilt);
+        pre.set_joints(arm, g.q_init);
+        pre.set_gripper_width(arm, closed);
+        match plan_pull(&pre, &lifted_scenes(&pre), arm, &g.q_init, &goal_tcp, ms) {
+            Err(MotionFailure::PullHitsOtherArm) => {}
+            Err(e) => return Err(e),
+            Ok(path) if attempt.have_fallback && !other_hit_by_plate(&pre, &m.q[o]) => {
+                let q_end = *path.last().expect("a pull has waypoints");
+                let handed = last
+                    || !s.check_hand_over
+                    || can_take_over(inp, other, arm, &q_end, &m.q[o], &goal, tilt_later);
+                if !handed {
+                    return Err(MotionFailure::NoHandOver);
+                }
+            }
+            Ok(_) => {}
+        }
+    }
+
     let mut steps = Vec::new();
     // Where the pull starts, and the other arm's state once the pull starts.
     let mut q_other = m.q[o];
     let other_holds_now = m.holds[o];
     let q_start;
-    let closed = rope_width(inp);
     if held {
         q_start = m.q[i];
     } else {
@@ -524,18 +575,6 @@ fn plan_candidate(
         q_other = *path.last().expect("a path ends somewhere");
         after.set_joints(other, q_other);
     }
-    // The pull, with the plate at its tilt now and at its predicted tilt.
-    let lifted_scenes = |sc: &PlanningScene| -> Vec<PlanningScene> {
-        let mut mid = sc.clone();
-        mid.set_plate(Some(ctx.plate.box_at(0.5 * (inp.tilt + tilt_later))));
-        let mut end = sc.clone();
-        end.set_plate(Some(ctx.plate.box_at(tilt_later)));
-        vec![mid, end]
-    };
-    // Yes²: the other arm (free by now) is in the way of the lifted plate: move it first.
-    let other_hit_by_plate = |sc: &PlanningScene, q: &Joints| {
-        lifted_scenes(sc).iter().any(|l| l.check(other, q).is_err())
-    };
     let mut path = match plan_pull(&after, &lifted_scenes(&after), arm, &q_start, &goal_tcp, ms) {
         Ok(p) if !other_hit_by_plate(&after, &q_other) => Ok(p),
         Ok(_) => Err(MotionFailure::PullHitsOtherArm),
@@ -576,9 +615,6 @@ fn plan_candidate(
     }
     // Can the other arm take the rope over where this pull leaves it? (Not needed after the
     // last pull.)
-    let last = predicted
-        .zip(inp.prediction)
-        .is_some_and(|(p, pr)| p >= pr.threshold_deg - s.last_pull_margin_deg);
     let handed = last
         || !s.check_hand_over
         || can_take_over(inp, other, arm, &q_end, &q_other, &goal, tilt_later);
