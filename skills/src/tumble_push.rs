@@ -17,7 +17,9 @@ use crate::pulling::{Executor, Measured, Progress, Step, measure, scene};
 use crate::tumble::{
     PushSegment, RopeAction, TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite,
 };
-use crate::tumbling::cartesian::{at_speed, back_off, ik_free_sorted, line_path, timed};
+use crate::tumbling::cartesian::{
+    at_speed, back_off, ik_free_sorted, line_path, log_no_path, timed,
+};
 use crate::tumbling::push::{PushReach, holder_reach, resample, rope_profile};
 use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
 use crate::tumbling::tilt::measure_tilt;
@@ -301,21 +303,7 @@ impl Run {
                     break;
                 }
                 Err(e) => {
-                    let (c0, c1) = (
-                        closed.clearance(self.pusher, &q_now),
-                        closed.clearance(self.pusher, pre),
-                    );
-                    tracing::debug!(
-                        target: "hoist_skills",
-                        "TumblePush approach: {e}; clearance at the start {:.1} mm ({} to {:?}), \
-                         behind the face {:.1} mm ({} to {:?})",
-                        c0.distance * 1e3,
-                        c0.link,
-                        c0.other,
-                        c1.distance * 1e3,
-                        c1.link,
-                        c1.other
-                    );
+                    log_no_path(&closed, self.pusher, &q_now, pre, "TumblePush approach", &e);
                     last = e.to_string();
                 }
             }

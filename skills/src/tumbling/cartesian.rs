@@ -182,6 +182,30 @@ pub fn back_off(
     Err(last)
 }
 
+/// Log why RRT-Connect found no path for `arm` from `start` to `goal` (`what`), with the
+/// clearance at both ends: an end close to something is the usual reason.
+pub fn log_no_path(
+    scene: &PlanningScene,
+    arm: ArmId,
+    start: &Joints,
+    goal: &Joints,
+    what: &str,
+    error: &dyn std::fmt::Display,
+) {
+    let (c0, c1) = (scene.clearance(arm, start), scene.clearance(arm, goal));
+    tracing::debug!(
+        target: "hoist_skills",
+        "{what}: {error}; clearance at the start {:.1} mm ({} to {:?}), at the goal {:.1} mm \
+         ({} to {:?})",
+        c0.distance * 1e3,
+        c0.link,
+        c0.other,
+        c1.distance * 1e3,
+        c1.link,
+        c1.other
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

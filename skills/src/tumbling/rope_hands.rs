@@ -8,7 +8,7 @@ use hoist_robot::ik::wrap_near;
 use hoist_robot::{ArmId, Joints, PlanningScene, RrtConfig, rrt_connect, time_parameterize};
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use super::cartesian::{at_speed, ik_free_sorted, line_path, timed};
+use super::cartesian::{at_speed, ik_free_sorted, line_path, log_no_path, timed};
 use crate::pulling::Step;
 
 /// The gripper's opening while it approaches the rope (m).
@@ -261,19 +261,8 @@ pub fn take_over(
         let path = match rrt_connect(&open_scene, taker, &q_taker, &c.q_pre, &config) {
             Ok(p) => p,
             Err(e) => {
-                let c0 = open_scene.clearance(taker, &q_taker);
-                let c1 = open_scene.clearance(taker, &c.q_pre);
-                tracing::debug!(
-                    target: "hoist_skills",
-                    "take-over by the {taker} arm at {at}: {e}; clearance at the start {:.1} mm \
-                     ({} to {:?}), at the pre-grasp {:.1} mm ({} to {:?})",
-                    c0.distance * 1e3,
-                    c0.link,
-                    c0.other,
-                    c1.distance * 1e3,
-                    c1.link,
-                    c1.other
-                );
+                let what = format!("take-over by the {taker} arm at {at}");
+                log_no_path(&open_scene, taker, &q_taker, &c.q_pre, &what, &e);
                 continue;
             }
         };
