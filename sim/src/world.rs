@@ -271,7 +271,8 @@ impl World {
     }
 
     /// The pairs that started touching — a contact point at zero distance or closer — since
-    /// the last call, each once until the pair separates again.
+    /// the last call: each once per time rapier pairs the two (until they are farther apart
+    /// than its contact-prediction distance again).
     fn drain_started(&mut self) -> Vec<(Tag, Tag)> {
         while let Ok(ev) = self.collisions.try_recv() {
             match ev {

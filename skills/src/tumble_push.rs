@@ -18,7 +18,7 @@ use crate::tumble::{
     PushSegment, RopeAction, TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite,
 };
 use crate::tumbling::cartesian::{
-    at_speed, back_off, ik_free_sorted, line_path, log_no_path, timed,
+    at_speed, back_off, back_off_furthest, ik_free_sorted, line_path, log_no_path, timed,
 };
 use crate::tumbling::push::{PushReach, holder_reach, resample, rope_profile};
 use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
@@ -617,19 +617,13 @@ impl Run {
         let pose = ctx.robot.tcp_pose(self.pusher, &q);
         // Furthest first of: back along the tool, away from the face it pushed, toward the
         // robot, up — at the end of a push the wrist can be near a singularity on some.
-        let mut dirs: Vec<(f64, Vector3<f64>)> = [
+        let dirs = [
             pose.rotation * -Vector3::z(),
             -press,
             -Vector3::x(),
             Vector3::z(),
-        ]
-        .into_iter()
-        .filter(|d| d.norm() > 0.5)
-        .map(|d| (line_path(&sc, self.pusher, &q, &pose, &d, 0.10, 0.01).1, d))
-        .collect();
-        dirs.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let dirs: Vec<_> = dirs.into_iter().map(|d| d.1).collect();
-        let away = back_off(&sc, self.pusher, &dirs, 0.10, 0.02, 0.05)
+        ];
+        let away = back_off_furthest(&sc, self.pusher, &dirs, 0.10, 0.02, 0.05)
             .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
         Ok(Phase::Retreat(Executor::new(
             ctx.robot.clone(),

@@ -478,6 +478,12 @@ fn plan_candidate(
         end.set_plate(Some(ctx.plate.box_at(tilt_later)));
         vec![mid, end]
     };
+    // Can the other arm take the rope over where the pull leaves it? (Not needed after the last
+    // pull.)
+    let hands_over = |q_end: &Joints, q_other: &Joints| {
+        last || !s.check_hand_over
+            || can_take_over(inp, other, arm, q_end, q_other, &goal, tilt_later)
+    };
     // Yes²: the other arm (free by now) is in the way of the lifted plate: move it first.
     let other_hit_by_plate = |sc: &PlanningScene, q: &Joints| {
         lifted_scenes(sc).iter().any(|l| l.check(other, q).is_err())
@@ -493,11 +499,8 @@ fn plan_candidate(
             Err(MotionFailure::PullHitsOtherArm) => {}
             Err(e) => return Err(e),
             Ok(path) if attempt.have_fallback && !other_hit_by_plate(&pre, &m.q[o]) => {
-                let q_end = *path.last().expect("a pull has waypoints");
-                let handed = last
-                    || !s.check_hand_over
-                    || can_take_over(inp, other, arm, &q_end, &m.q[o], &goal, tilt_later);
-                if !handed {
+                let q_end = path.last().expect("a pull has waypoints");
+                if !hands_over(q_end, &m.q[o]) {
                     return Err(MotionFailure::NoHandOver);
                 }
             }
@@ -613,11 +616,7 @@ fn plan_candidate(
             pull: true,
         });
     }
-    // Can the other arm take the rope over where this pull leaves it? (Not needed after the
-    // last pull.)
-    let handed = last
-        || !s.check_hand_over
-        || can_take_over(inp, other, arm, &q_end, &q_other, &goal, tilt_later);
+    let handed = hands_over(&q_end, &q_other);
     Ok((
         Candidate {
             steps,

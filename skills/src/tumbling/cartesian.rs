@@ -1,5 +1,6 @@
-//! Joint paths along Cartesian TCP paths (analytic IK, nearest to the previous configuration)
-//! and timed trajectories through sampled configurations.
+//! Joint paths along Cartesian TCP paths (analytic IK, nearest to the previous configuration),
+//! timed trajectories through sampled configurations, back-offs along them, and the log line of
+//! a failed RRT-Connect search.
 
 use hoist_robot::ik::joint_distance_sq;
 use hoist_robot::ur3e::{MAX_JOINT_SPEED, within_limits};
@@ -164,14 +165,51 @@ pub fn back_off(
     min: f64,
     speed: f64,
 ) -> Result<JointTrajectory, String> {
+    let paths = directions
+        .iter()
+        .filter(|d| d.norm() > 0.5)
+        .map(|d| back_off_path(scene, arm, d, length));
+    first_timed(paths, arm, min, speed)
+}
+
+/// As [`back_off`], the direction that goes furthest tried first.
+pub fn back_off_furthest(
+    scene: &PlanningScene,
+    arm: ArmId,
+    directions: &[Vector3<f64>],
+    length: f64,
+    min: f64,
+    speed: f64,
+) -> Result<JointTrajectory, String> {
+    let mut paths: Vec<_> = directions
+        .iter()
+        .filter(|d| d.norm() > 0.5)
+        .map(|d| back_off_path(scene, arm, d, length))
+        .collect();
+    paths.sort_by(|a, b| b.1.total_cmp(&a.1));
+    first_timed(paths.into_iter(), arm, min, speed)
+}
+
+fn back_off_path(
+    scene: &PlanningScene,
+    arm: ArmId,
+    direction: &Vector3<f64>,
+    length: f64,
+) -> (Vec<Joints>, f64) {
     let q0 = *scene.joints(arm);
     let pose = scene.robot().tcp_pose(arm, &q0);
+    line_path(scene, arm, &q0, &pose, &direction.normalize(), length, 0.01)
+}
+
+/// The first of `paths` at least `min` m long that times at `speed`, or a third of it.
+fn first_timed(
+    paths: impl Iterator<Item = (Vec<Joints>, f64)>,
+    arm: ArmId,
+    min: f64,
+    speed: f64,
+) -> Result<JointTrajectory, String> {
     let mut last = format!("the {arm} hand cannot back off {:.0} mm", min * 1e3);
-    for d in directions.iter().filter(|d| d.norm() > 0.5) {
-        let (path, covered) = line_path(scene, arm, &q0, &pose, &d.normalize(), length, 0.01);
-        if covered < min {
-            continue;
-        }
+    for (path, _) in paths.filter(|p| p.1 >= min) {
         for v in [speed, speed / 3.0] {
             match timed(&at_speed(&path, 0.01, v), 1.0) {
                 Ok(t) => return Ok(t),
