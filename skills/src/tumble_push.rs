@@ -18,7 +18,7 @@ use crate::tumble::{
     PushSegment, RopeAction, TumblePlan, TumblePlanner, TumbleRecord, TumbleSettings, TumbleSite,
 };
 use crate::tumbling::cartesian::{
-    at_speed, back_off, back_off_furthest, ik_free_sorted, line_path, log_no_path, timed,
+    Order, at_speed, back_off, ik_free_sorted, line_path, log_no_path, timed,
 };
 use crate::tumbling::push::{PushReach, holder_reach, resample, rope_profile};
 use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
@@ -183,9 +183,8 @@ impl Run {
                     -Vector3::z(),
                     Vector3::z(),
                 ],
-                0.08,
-                0.05,
-                0.08,
+                Order::AsGiven,
+                (0.08, 0.05, 0.08),
             )?;
             return Ok(Phase::Prepare(Executor::new(
                 ctx.robot.clone(),
@@ -623,8 +622,14 @@ impl Run {
             -Vector3::x(),
             Vector3::z(),
         ];
-        let away = back_off_furthest(&sc, self.pusher, &dirs, 0.10, 0.02, 0.05)
-            .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
+        let away = back_off(
+            &sc,
+            self.pusher,
+            &dirs,
+            Order::FurthestFirst,
+            (0.10, 0.02, 0.05),
+        )
+        .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
         Ok(Phase::Retreat(Executor::new(
             ctx.robot.clone(),
             vec![Step::Move {

@@ -154,38 +154,32 @@ pub fn at_speed(path: &[Joints], spacing: f64, speed: f64) -> Vec<(f64, Joints)>
     out
 }
 
-/// The TCP backed off from where `arm` is along the first of `directions` it can move at least
-/// `min` m along (up to `length`), timed at `speed` m/s — or at a third of it where a joint
-/// needs that (near a singularity a small step of the tool is a large one of the wrist).
+/// In which order [`back_off`] tries its directions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Order {
+    AsGiven,
+    FurthestFirst,
+}
+
+/// The TCP backed off from where `arm` is along the first of `directions` (in `order`) it can
+/// move at least `min` m along (up to `length`), timed at `speed` m/s — or at a third of it
+/// where a joint needs that (near a singularity a small step of the tool is a large one of the
+/// wrist).
 pub fn back_off(
     scene: &PlanningScene,
     arm: ArmId,
     directions: &[Vector3<f64>],
-    length: f64,
-    min: f64,
-    speed: f64,
+    order: Order,
+    (length, min, speed): (f64, f64, f64),
 ) -> Result<JointTrajectory, String> {
     let paths = directions
         .iter()
         .filter(|d| d.norm() > 0.5)
         .map(|d| back_off_path(scene, arm, d, length));
-    first_timed(paths, arm, min, speed)
-}
-
-/// As [`back_off`], the direction that goes furthest tried first.
-pub fn back_off_furthest(
-    scene: &PlanningScene,
-    arm: ArmId,
-    directions: &[Vector3<f64>],
-    length: f64,
-    min: f64,
-    speed: f64,
-) -> Result<JointTrajectory, String> {
-    let mut paths: Vec<_> = directions
-        .iter()
-        .filter(|d| d.norm() > 0.5)
-        .map(|d| back_off_path(scene, arm, d, length))
-        .collect();
+    if order == Order::AsGiven {
+        return first_timed(paths, arm, min, speed);
+    }
+    let mut paths: Vec<_> = paths.collect();
     paths.sort_by(|a, b| b.1.total_cmp(&a.1));
     first_timed(paths.into_iter(), arm, min, speed)
 }
