@@ -1,12 +1,9 @@
-//! Command-line definition of `hoist` (SPEC §7) and dispatch to [`crate::commands`].
+//! Command-line definition of `hoist` (SPEC §7): what it accepts, nothing of what it does
+//! (`main.rs` hands each command to its module in `commands/`).
 
 use std::path::PathBuf;
-use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-
-use crate::commands;
-use crate::exit::Outcome;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -271,33 +268,4 @@ pub enum Ur3eCommand {
         #[arg(long, default_value_t = 0)]
         port_offset: u16,
     },
-}
-
-/// Parse the command line, run the command, and map its outcome to an exit code.
-pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
-        Ok(cli) => cli,
-        Err(e) => {
-            let code = if e.use_stderr() {
-                Outcome::BadInput
-            } else {
-                Outcome::Success
-            };
-            let _ = e.print();
-            return code.into();
-        }
-    };
-    init_logging();
-    commands::dispatch(cli.command).into()
-}
-
-/// Diagnostics of the skills and planners (why a plan failed, what was tried) on stderr when
-/// `HOIST_LOG` is set, as a `tracing` filter: `HOIST_LOG=hoist_skills=debug hoist run ...`.
-fn init_logging() {
-    if let Ok(filter) = std::env::var("HOIST_LOG") {
-        let _ = tracing_subscriber::fmt()
-            .with_env_filter(tracing_subscriber::EnvFilter::new(filter))
-            .with_writer(std::io::stderr)
-            .try_init();
-    }
 }

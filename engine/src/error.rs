@@ -251,3 +251,13 @@ pub enum TreeError {
     #[error("blackboard entry \"{key}\": {reason}")]
     Blackboard { key: String, reason: String },
 }
+
+/// `panicked: <message>`, the reason a caught panic is reported with.
+pub(crate) fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
+    let msg = p
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic payload".to_string());
+    format!("panicked: {msg}")
+}

@@ -204,7 +204,7 @@
 //!   of the standard library that raised it — `catch_unwind` in the host aborts on a plugin's
 //!   panic ("Rust cannot catch foreign exceptions"). So every node type from outside the engine
 //!   is wrapped, where it is registered, in a guard compiled into the same binary
-//!   (`plugin/guard.rs`) — the host's skills in the host's, a plugin's nodes in the plugin's —
+//!   (`guard.rs`) — the host's skills in the host's, a plugin's nodes in the plugin's —
 //!   because either side may tick the other's nodes (a plugin decorator ticks host children).
 //!   A panicking plugin skill becomes FAILURE with `panicked: <message>` as its reason, a
 //!   panicking factory a load error, and the host keeps running. A plugin built with
@@ -238,14 +238,21 @@
 // Load errors are rare and end the load: their size does not matter.
 #![allow(clippy::result_large_err)]
 
+pub mod binding;
 pub mod blackboard;
+pub mod build_context;
 pub mod builder;
 pub mod clock;
+mod conditions;
 pub mod document;
 pub mod error;
 pub mod files;
+mod guard;
+pub mod leaf;
 pub mod models;
 pub mod node;
+mod node_id;
+mod node_kind;
 pub mod nodes;
 pub mod observer;
 pub mod plugin;
@@ -253,26 +260,29 @@ pub mod port;
 pub mod registry;
 pub mod resources;
 pub mod script;
+mod state;
 pub mod status;
 pub mod substitution;
 pub mod tree;
 pub mod value;
 
 pub use blackboard::{Blackboard, EntryId, ScopeId};
+pub use build_context::BuildContext;
 pub use builder::TreeBuilder;
 pub use clock::{Clock, ManualClock, SystemClock};
 pub use document::{Document, Format};
 pub use error::{Diagnostic, Diagnostics, Location, NodeError, PortError, Pos, Problem, TreeError};
 pub use files::TreeFiles;
-pub use node::{
-    BuildContext, Condition, Node, NodeId, NodeKind, StatefulAction, SyncAction, TickCtx,
-    TickResult,
-};
-pub use observer::{Observer, TraceWriter, Transition, TransitionLog, status_view};
+pub use leaf::{Condition, StatefulAction, SyncAction};
+pub use node::{Node, TickCtx, TickResult};
+pub use node_id::NodeId;
+pub use node_kind::NodeKind;
+pub use observer::{Observer, TraceWriter, Transition, TransitionLog};
 pub use port::{PortDef, PortDirection, ScriptCode};
 pub use registry::{ChildCount, DuplicateNode, NodeManifest, Registry};
 pub use resources::Resources;
+pub use state::Failure;
 pub use status::NodeStatus;
 pub use substitution::{SubstitutionRules, TestNodeConfig};
-pub use tree::{Failure, Tree};
+pub use tree::{NodeView, Tree, status_view};
 pub use value::{CustomPortType, PortType, PortValue, Queue, Value};

@@ -4,8 +4,8 @@
 use std::fmt::Write;
 
 use crate::builder::METADATA_ATTRS;
+use crate::conditions::{POST_NAMES, PRE_NAMES};
 use crate::registry::{ChildCount, NodeManifest, Registry};
-use crate::tree::{POST_NAMES, PRE_NAMES};
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")

@@ -1,13 +1,13 @@
-//! Watching a tree: a hook on every status transition, a JSON-lines trace writer, an
-//! in-memory log for tests, and a console view of the tree's statuses.
+//! Watching a tree: a hook on every status transition, a JSON-lines trace writer and an
+//! in-memory log for tests. (The console view of a tree's statuses is
+//! `status_view`, in `tree.rs`.)
 
 use std::io::Write;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use crate::node::NodeId;
+use crate::node_id::NodeId;
 use crate::status::NodeStatus;
-use crate::tree::Tree;
 
 /// One status change of one node.
 #[derive(Clone, Debug)]
@@ -128,38 +128,4 @@ impl Observer for TransitionLog {
                 reason: t.reason.map(str::to_string),
             });
     }
-}
-
-/// The tree drawn with each node's current status, one node a line:
-///
-/// ```text
-/// [RUNNING ] Sequence "root"
-/// [SUCCESS ]   AlwaysSuccess
-/// [RUNNING ]   Sleep "wait" (long-running)
-/// ```
-pub fn status_view(tree: &Tree) -> String {
-    let mut out = String::new();
-    for n in tree.nodes() {
-        let shown = if n.status == NodeStatus::Idle && n.last != NodeStatus::Idle {
-            format!("{:<8}", n.last.as_str().to_lowercase())
-        } else {
-            format!("{:<8}", n.status.as_str())
-        };
-        let name = if n.name == n.registration_id {
-            String::new()
-        } else {
-            format!(" \"{}\"", n.name)
-        };
-        let long = if n.long_running {
-            " (long-running)"
-        } else {
-            ""
-        };
-        out.push_str(&format!(
-            "[{shown}] {}{}{name}{long}\n",
-            "  ".repeat(n.depth),
-            n.registration_id
-        ));
-    }
-    out
 }

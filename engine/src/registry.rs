@@ -1,21 +1,21 @@
 //! The node registry: every node type a tree may use, with its model (kind, ports,
-//! description, long-running flag) and its factory. Built-ins come from one table
-//! ([`crate::nodes::register_builtins`]); skills and plugins register the same way.
+//! description, long-running flag) and its factory. Built-ins come from one table,
+//! `nodes::BUILTINS` (which also defines [`Registry::new`], the registry with them, so that
+//! the registry does not depend on the nodes); skills and plugins register the same way.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
+use crate::build_context::BuildContext;
+pub use crate::build_context::Factory;
 use crate::error::NodeError;
-use crate::node::{
-    BuildContext, Condition, ConditionAdapter, Node, NodeKind, StatefulAction, StatefulAdapter,
-    SyncAction, SyncAdapter,
+use crate::leaf::{
+    Condition, ConditionAdapter, StatefulAction, StatefulAdapter, SyncAction, SyncAdapter,
 };
+use crate::node::Node;
+use crate::node_kind::NodeKind;
 use crate::port::PortDef;
 use crate::script::Enums;
-
-/// Builds one node instance from its build context.
-pub type Factory =
-    Arc<dyn Fn(&mut BuildContext<'_>) -> Result<Box<dyn Node>, NodeError> + Send + Sync>;
 
 /// How many children a node takes (checked at load time).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -113,12 +113,6 @@ pub struct Registry {
     source: String,
 }
 
-impl Default for Registry {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
 impl Registry {
     /// An empty registry (no built-ins).
     pub fn empty() -> Self {
@@ -127,15 +121,6 @@ impl Registry {
             enums: Enums::new(),
             source: "host".into(),
         }
-    }
-
-    /// A registry with every built-in node of BT.CPP 4.
-    pub fn new() -> Self {
-        let mut r = Self::empty();
-        r.source = "built-in".into();
-        crate::nodes::register_builtins(&mut r);
-        r.source = "host".into();
-        r
     }
 
     /// Name the origin of the registrations that follow (a plugin's path, for messages).
@@ -168,9 +153,9 @@ impl Registry {
         };
         let catch_panics = self.source != "built-in";
         // Nodes from outside the engine catch their own panics, on their side of the call:
-        // a plugin's panic can only be caught by the plugin's copy of std (crate::plugin).
+        // a plugin's panic can only be caught by the plugin's copy of std (guard.rs).
         let factory: Factory = if catch_panics {
-            crate::plugin::guard::guard_factory(factory)
+            crate::guard::guard_factory(factory)
         } else {
             Arc::new(factory)
         };

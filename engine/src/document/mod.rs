@@ -63,9 +63,15 @@ impl Element {
         self.attrs.iter().find(|a| a.name == name)
     }
 
+    /// Whether the tag is a generic one whose `ID` attribute names the node
+    /// (`<Action ID="Pull"/>`).
+    pub fn is_generic(&self) -> bool {
+        GENERIC_TAGS.contains(&self.tag.as_str())
+    }
+
     /// The registered node ID this element instantiates.
     pub fn node_id(&self) -> &str {
-        if GENERIC_TAGS.contains(&self.tag.as_str()) {
+        if self.is_generic() {
             self.attr("ID").map(|a| a.value.as_str()).unwrap_or("")
         } else {
             &self.tag

@@ -5,8 +5,11 @@ pub mod actions;
 pub mod controls;
 pub mod decorators;
 
+use crate::build_context::BuildContext;
 use crate::error::NodeError;
-use crate::node::{BuildContext, ConditionAdapter, Node, NodeKind, StatefulAdapter, SyncAdapter};
+use crate::leaf::{ConditionAdapter, StatefulAdapter, SyncAdapter};
+use crate::node::Node;
+use crate::node_kind::NodeKind;
 use crate::port::{PortDef, ScriptCode};
 use crate::registry::{ChildCount, Registry};
 use crate::status::NodeStatus;
@@ -546,6 +549,23 @@ pub static BUILTINS: &[Builtin] = &[
         doc: "SUCCESS if `entry` was written since this node last looked",
     },
 ];
+
+impl Registry {
+    /// A registry with every built-in node of BT.CPP 4 (the rows of [`BUILTINS`]).
+    pub fn new() -> Self {
+        let mut r = Self::empty();
+        r.set_source("built-in");
+        register_builtins(&mut r);
+        r.set_source("host");
+        r
+    }
+}
+
+impl Default for Registry {
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 /// Register every row of [`BUILTINS`].
 pub fn register_builtins(r: &mut Registry) {

@@ -4,8 +4,8 @@ use std::ffi::c_void;
 use std::fmt::Display;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use crate::error::panic_message;
 use crate::registry::Registry;
-use crate::tree::panic_message;
 use crate::value::PortType;
 
 /// What a plugin's registration hands to the host: the node types it registered, and its own
@@ -52,7 +52,7 @@ pub unsafe fn register_into<R: RegisterResult>(
         register(&mut registry).into_result()?;
         Ok(PluginRegistration {
             registry,
-            port_types: super::fingerprint::engine_port_types(),
+            port_types: super::port_types::engine_port_types(),
         })
     }))
     .unwrap_or_else(|p| Err(panic_message(p)));

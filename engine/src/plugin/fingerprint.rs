@@ -19,18 +19,22 @@ use std::hash::{DefaultHasher, Hash, Hasher};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use crate::binding::PortBinding;
 use crate::blackboard::{Blackboard, Entry, EntryId, ScopeId};
+use crate::build_context::{BuildContext, Factory};
 use crate::clock::{Clock, ManualClock};
 use crate::error::{NodeError, PortError};
-use crate::node::{BuildContext, Node, NodeKind, TickCtx, TickResult};
+use crate::node::{Node, TickCtx, TickResult};
+use crate::node_kind::NodeKind;
 use crate::observer::{Observer, Transition};
 use crate::plugin::export::PluginRegistration;
 use crate::port::{PortDef, PortDirection, ScriptCode};
-use crate::registry::{ChildCount, DuplicateNode, Factory, NodeManifest, Registry};
+use crate::registry::{ChildCount, DuplicateNode, NodeManifest, Registry};
 use crate::resources::Resources;
 use crate::script::{CompiledScript, Enums};
+use crate::state::Failure;
 use crate::status::NodeStatus;
-use crate::tree::{Failure, PortBinding, Tree};
+use crate::tree::Tree;
 use crate::value::{CustomValue, PortType, Queue, SharedQueue, Value};
 
 /// Bump when the list below or the way it is hashed changes.
@@ -140,22 +144,6 @@ pub fn type_identity() -> u64 {
         id.hash(&mut h);
     }
     h.finish()
-}
-
-/// The port types hoist-engine itself defines, in a fixed order. The loader uses them to
-/// give a separately built plugin's ports the host's `TypeId`s (see
-/// [`register_plugins`](super::register_plugins)).
-pub(crate) fn engine_port_types() -> Vec<PortType> {
-    vec![
-        PortType::of::<ScriptCode>(),
-        PortType::of::<NodeStatus>(),
-        PortType::of::<Value>(),
-        PortType::of::<Queue<i32>>(),
-        PortType::of::<Queue<f64>>(),
-        PortType::of::<Queue<bool>>(),
-        PortType::of::<Queue<String>>(),
-        PortType::of::<serde_json::Value>(),
-    ]
 }
 
 #[cfg(test)]

@@ -8,13 +8,15 @@ use libloading::Library;
 
 use super::error::{Mismatch, PluginError};
 use super::export::{PluginRegistration, RegisterSlot};
-use super::fingerprint::{engine_port_types, layout_fingerprint, type_identity};
+use super::fingerprint::{layout_fingerprint, type_identity};
 use super::header::{
     self, ENTRY_SYMBOL, HeaderPrefix, MAGIC, PLUGIN_ABI_VERSION, PluginHeader, RegisterFn,
     build_flags,
 };
-use crate::node::BuildContext;
-use crate::registry::{Factory, Registry};
+use super::port_types::engine_port_types;
+use crate::build_context::BuildContext;
+use crate::build_context::Factory;
+use crate::registry::Registry;
 
 /// The entry symbol, NUL-terminated for `dlsym`.
 const ENTRY_SYMBOL_C: &[u8] = b"hoist_plugin_entry\0";

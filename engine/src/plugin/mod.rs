@@ -14,7 +14,7 @@ pub use search_path::{PLUGIN_PATH_VAR, expand_plugin_path, plugin_path_from_env}
 pub mod error;
 pub mod export;
 pub mod fingerprint;
-pub(crate) mod guard;
 pub mod header;
 pub mod loader;
+mod port_types;
 pub mod search_path;

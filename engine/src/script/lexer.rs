@@ -1,6 +1,6 @@
 //! Tokens of the scripting language.
 
-use super::parser::ParseError;
+use super::parse_error::ParseError;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Tok {

@@ -6,8 +6,10 @@
 mod ast;
 mod eval;
 mod lexer;
+mod parse_error;
 mod parser;
 
 pub use ast::{AssignOp, BinOp, CmpOp, Expr, Script, UnOp};
 pub use eval::{CompiledScript, Enums, eval_truthy};
-pub use parser::{ParseError, parse};
+pub use parse_error::ParseError;
+pub use parser::parse;

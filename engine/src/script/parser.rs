@@ -2,38 +2,10 @@
 //! `?:`, `|| &&` (one level, left to right), comparison chains, `..`, `+ -`, `* /`,
 //! `| ^`, `&`, prefix `- ! ~`.
 
-use std::fmt;
-
 use super::ast::{AssignOp, BinOp, CmpOp, Expr, Script, UnOp};
 use super::lexer::{Tok, Token, tokenize};
+use super::parse_error::ParseError;
 use crate::value::Value;
-
-/// A syntax error: column (0-based, in characters, within the script) and message.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParseError {
-    pub col: usize,
-    pub message: String,
-}
-
-impl ParseError {
-    pub fn new(col: usize, message: impl Into<String>) -> Self {
-        ParseError {
-            col,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for ParseError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} (column {} of the script)",
-            self.message,
-            self.col + 1
-        )
-    }
-}
 
 /// Parse a script.
 pub fn parse(source: &str) -> Result<Script, ParseError> {

@@ -1,6 +1,7 @@
 //! AlwaysFailure.
 
-use crate::node::{SyncAction, TickCtx, TickResult};
+use crate::leaf::SyncAction;
+use crate::node::{TickCtx, TickResult};
 use crate::status::NodeStatus;
 
 /// Returns FAILURE. No ports.

@@ -1,6 +1,7 @@
 //! Script.
 
-use crate::node::{SyncAction, TickCtx, TickResult};
+use crate::leaf::SyncAction;
+use crate::node::{TickCtx, TickResult};
 use crate::script::CompiledScript;
 use crate::status::NodeStatus;
 

@@ -1,6 +1,7 @@
 //! ScriptCondition.
 
-use crate::node::{Condition, TickCtx, TickResult};
+use crate::leaf::Condition;
+use crate::node::{TickCtx, TickResult};
 use crate::script::CompiledScript;
 use crate::status::NodeStatus;
 

@@ -1,7 +1,8 @@
 //! SetBlackboard.
 
 use crate::blackboard::EntryId;
-use crate::node::{SyncAction, TickCtx, TickResult};
+use crate::leaf::SyncAction;
+use crate::node::{TickCtx, TickResult};
 use crate::status::NodeStatus;
 use crate::value::Value;
 

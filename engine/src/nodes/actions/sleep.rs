@@ -2,7 +2,8 @@
 
 use std::time::Duration;
 
-use crate::node::{StatefulAction, TickCtx, TickResult};
+use crate::leaf::StatefulAction;
+use crate::node::{TickCtx, TickResult};
 use crate::status::NodeStatus;
 
 /// Returns RUNNING until `msec` milliseconds have passed on the tree's clock since its

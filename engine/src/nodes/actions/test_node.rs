@@ -2,7 +2,8 @@
 
 use std::time::Duration;
 
-use crate::node::{Node, StatefulAction, StatefulAdapter, TickCtx, TickResult};
+use crate::leaf::{StatefulAction, StatefulAdapter};
+use crate::node::{Node, TickCtx, TickResult};
 use crate::script::CompiledScript;
 use crate::status::NodeStatus;
 use crate::substitution::TestNodeConfig;

@@ -1,7 +1,8 @@
 //! UnsetBlackboard.
 
 use crate::blackboard::EntryId;
-use crate::node::{SyncAction, TickCtx, TickResult};
+use crate::leaf::SyncAction;
+use crate::node::{TickCtx, TickResult};
 use crate::status::NodeStatus;
 
 /// Removes the entry named by `key` (it no longer exists; scripts reading it fail until it

@@ -1,7 +1,8 @@
 //! WasEntryUpdated.
 
 use crate::blackboard::EntryId;
-use crate::node::{Condition, TickCtx, TickResult};
+use crate::leaf::Condition;
+use crate::node::{TickCtx, TickResult};
 use crate::status::NodeStatus;
 
 /// SUCCESS if the blackboard entry `entry` was written since this node last looked (the

@@ -35,7 +35,7 @@ impl<T: QueueElement> LoopQueue<T> {
     pub fn new(literal: Option<&str>) -> Result<Self, String> {
         let static_queue = match literal {
             Some(s) => {
-                let q = <Queue<T> as crate::PortValue>::parse(s)?;
+                let q = <Queue<T> as crate::value::PortValue>::parse(s)?;
                 let items: Vec<Value> = q
                     .shared
                     .lock()
@@ -71,7 +71,7 @@ impl<T: QueueElement> Node for LoopQueue<T> {
                 match ctx.get_input_value("queue") {
                     Ok(Value::Queue(q)) => self.current = Some(q),
                     Ok(Value::Str(s)) if self.current.is_none() => {
-                        let q = <Queue<T> as crate::PortValue>::parse(&s)
+                        let q = <Queue<T> as crate::value::PortValue>::parse(&s)
                             .map_err(|e| ctx.fail(format!("port \"queue\": {e}")))?;
                         self.current = Some(q.shared);
                     }

@@ -15,10 +15,9 @@ use std::mem::ManuallyDrop;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 
-use crate::error::NodeError;
-use crate::node::{BuildContext, Node, TickCtx, TickResult};
-use crate::registry::Factory;
-use crate::tree::panic_message;
+use crate::build_context::{BuildContext, Factory};
+use crate::error::{NodeError, panic_message};
+use crate::node::{Node, TickCtx, TickResult};
 
 /// Wrap a factory: a panic while building becomes a build error, and every node it builds is
 /// a [`PanicGuard`].

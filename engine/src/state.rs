@@ -1,0 +1,335 @@
+//! [`TreeState`]: everything a built tree holds besides its nodes' behaviours — the node
+//! table, statuses, blackboard, clock, timers, observers and the record of the last failure.
+//!
+//! The tick (`node.rs`) and the host API (`tree.rs`) work on it; it knows nothing of either.
+//! Nodes live in one flat table in depth-first order; children are indices; every port is
+//! bound at build time to a literal or a blackboard entry.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use crate::binding::PortBinding;
+use crate::blackboard::{Blackboard, ScopeId};
+use crate::clock::Clock;
+use crate::conditions::Conditions;
+use crate::error::PortError;
+use crate::node_id::NodeId;
+use crate::node_kind::NodeKind;
+use crate::observer::{Observer, Transition};
+use crate::resources::Resources;
+use crate::status::NodeStatus;
+use crate::value::{PortValue, Value};
+
+/// What the tick loop reads for every node, packed together (the rest is in `NodeRecord`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Hot {
+    pub status: NodeStatus,
+    pub last: NodeStatus,
+    /// Decorator or SubTree: a finished child is reset after the tick.
+    pub resets_child: bool,
+    pub has_conditions: bool,
+    pub catch_panics: bool,
+    pub first_child: u32,
+    pub n_children: u32,
+}
+
+/// One node of the table, as the builder made it.
+pub(crate) struct NodeRecord {
+    pub kind: NodeKind,
+    /// The registration ID (`"Sequence"`, `"Pull"`).
+    pub registration_id: Arc<str>,
+    pub long_running: bool,
+    pub name: Arc<str>,
+    pub path: Arc<str>,
+    pub parent: Option<NodeId>,
+    pub children: Box<[NodeId]>,
+    /// Port names, in the order of `ports` (the node type's declaration order).
+    pub port_names: Box<[&'static str]>,
+    pub ports: Box<[PortBinding]>,
+    pub scope: ScopeId,
+    pub conditions: Option<Box<Conditions>>,
+    pub catch_panics: bool,
+    pub depth: u16,
+    /// The reason of the node's last failure.
+    pub reason: Option<Arc<str>>,
+}
+
+/// Why a run failed: the node and its reason.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Failure {
+    pub node: String,
+    pub reason: String,
+}
+
+/// The state of a built tree, without the node behaviours.
+pub(crate) struct TreeState {
+    pub nodes: Vec<NodeRecord>,
+    /// Built by [`TreeState::finish`] from `nodes`.
+    pub hot: Vec<Hot>,
+    pub child_ids: Vec<NodeId>,
+    pub blackboard: Blackboard,
+    pub clock: Arc<dyn Clock>,
+    pub resources: Resources,
+    pub wake_up: bool,
+    pub timers: Vec<(NodeId, Duration)>,
+    pub observers: Vec<Box<dyn Observer>>,
+    /// The failure that explains the last tick: the node, and whether it gave a reason
+    /// (kept as an id so that failing is allocation-free; see `Tree::last_failure`).
+    pub failure: Option<(NodeId, bool)>,
+    /// A reason given with `TickCtx::fail_with` for the FAILURE being returned.
+    pub pending_reason: Option<String>,
+    /// Nodes that ended in an error (`Err` from tick: a script error, a bad port value, a
+    /// panic) during the last root tick.
+    pub errors: Vec<Failure>,
+}
+
+impl TreeState {
+    pub fn new(clock: Arc<dyn Clock>, resources: Resources) -> Self {
+        TreeState {
+            nodes: Vec::new(),
+            hot: Vec::new(),
+            child_ids: Vec::new(),
+            blackboard: Blackboard::new(),
+            clock,
+            resources,
+            wake_up: false,
+            timers: Vec::new(),
+            observers: Vec::new(),
+            failure: None,
+            pending_reason: None,
+            errors: Vec::new(),
+        }
+    }
+
+    /// Pack the per-node data the tick loop needs (called once by the builder).
+    pub fn finish(&mut self) {
+        self.hot.clear();
+        self.child_ids.clear();
+        for n in &self.nodes {
+            self.hot.push(Hot {
+                status: NodeStatus::Idle,
+                last: NodeStatus::Idle,
+                resets_child: matches!(n.kind, NodeKind::Decorator | NodeKind::SubTree),
+                has_conditions: n.conditions.is_some(),
+                catch_panics: n.catch_panics,
+                first_child: self.child_ids.len() as u32,
+                n_children: n.children.len() as u32,
+            });
+            self.child_ids.extend_from_slice(&n.children);
+        }
+    }
+
+    // ----- statuses -----------------------------------------------------------------------
+
+    #[inline]
+    pub fn node_status(&self, id: NodeId) -> NodeStatus {
+        self.hot[id.0 as usize].status
+    }
+
+    pub fn reset_status(&mut self, id: NodeId) {
+        let i = id.0 as usize;
+        let prev = self.hot[i].status;
+        if prev != NodeStatus::Idle {
+            self.hot[i].status = NodeStatus::Idle;
+            self.notify(id, prev, NodeStatus::Idle, None);
+        }
+    }
+
+    pub fn set_status(&mut self, id: NodeId, s: NodeStatus, reason: Option<String>) {
+        let i = id.0 as usize;
+        let prev = self.hot[i].status;
+        self.hot[i].status = s;
+        self.hot[i].last = s;
+        if s == NodeStatus::Failure {
+            self.record_failure(id, reason.as_deref());
+            self.nodes[i].reason = reason.as_deref().map(Arc::from);
+        }
+        if prev != s {
+            self.notify(id, prev, s, reason.as_deref());
+        }
+    }
+
+    #[inline]
+    fn record_failure(&mut self, id: NodeId, reason: Option<&str>) {
+        let has_reason = self.failure.is_some_and(|(_, r)| r);
+        if reason.is_some() {
+            self.failure = Some((id, true));
+        } else if !has_reason {
+            let hot = &self.hot[id.0 as usize];
+            if hot.n_children == 0 && !hot.resets_child {
+                self.failure = Some((id, false));
+            }
+        }
+    }
+
+    #[inline]
+    fn notify(&mut self, id: NodeId, from: NodeStatus, to: NodeStatus, reason: Option<&str>) {
+        if self.observers.is_empty() {
+            return;
+        }
+        let rec = &self.nodes[id.0 as usize];
+        let t = Transition {
+            time: self.clock.now(),
+            node: id,
+            path: &rec.path,
+            name: &rec.name,
+            registration_id: &rec.registration_id,
+            from,
+            to,
+            reason,
+        };
+        for o in self.observers.iter_mut() {
+            o.on_transition(&t);
+        }
+    }
+
+    pub fn push_error(&mut self, id: NodeId, reason: &str) {
+        self.errors.push(Failure {
+            node: self.nodes[id.0 as usize].path.to_string(),
+            reason: reason.to_string(),
+        });
+    }
+
+    // ----- timers -------------------------------------------------------------------------
+
+    pub fn add_timer(&mut self, node: NodeId, deadline: Duration) {
+        match self.timers.iter_mut().find(|(n, _)| *n == node) {
+            Some(t) => t.1 = deadline,
+            None => self.timers.push((node, deadline)),
+        }
+    }
+
+    pub fn cancel_timers(&mut self, node: NodeId) {
+        if !self.timers.is_empty() {
+            self.timers.retain(|(n, _)| *n != node);
+        }
+    }
+
+    /// Whether a node asked to be woken up or a timer expired (and forget it).
+    pub fn take_wake_up(&mut self) -> bool {
+        if self.wake_up {
+            self.wake_up = false;
+            return true;
+        }
+        if self.timers.is_empty() {
+            return false;
+        }
+        let now = self.clock.now();
+        let before = self.timers.len();
+        self.timers.retain(|(_, t)| *t > now);
+        self.timers.len() != before
+    }
+
+    /// Sleep up to `max` on the clock, less if a timer expires first or a wake-up is pending.
+    pub fn sleep_until_woken(&mut self, max: Duration) {
+        if self.wake_up {
+            self.wake_up = false;
+            return;
+        }
+        let now = self.clock.now();
+        let earliest = self.timers.iter().map(|(_, t)| *t).min();
+        let wait = match earliest {
+            Some(t) if max.is_zero() || t <= now + max => t.saturating_sub(now),
+            _ => max,
+        };
+        if !wait.is_zero() {
+            self.clock.sleep(wait);
+        }
+        let now = self.clock.now();
+        self.timers.retain(|(_, t)| *t > now);
+        self.wake_up = false;
+    }
+
+    // ----- ports --------------------------------------------------------------------------
+
+    pub fn binding(&self, id: NodeId, port: &str) -> Option<&PortBinding> {
+        let rec = &self.nodes[id.0 as usize];
+        let idx = rec.port_names.iter().position(|p| *p == port)?;
+        rec.ports.get(idx)
+    }
+
+    pub fn get_input_value(&self, id: NodeId, port: &str) -> Result<Value, PortError> {
+        match self.binding(id, port) {
+            None => Err(PortError::NotDeclared { port: port.into() }),
+            Some(PortBinding::Unset) => Err(PortError::Unbound { port: port.into() }),
+            Some(PortBinding::Literal { raw, value }) => {
+                Ok(value.clone().unwrap_or_else(|| Value::Str(raw.clone())))
+            }
+            Some(PortBinding::Entry { id, key }) => {
+                self.blackboard
+                    .get(*id)
+                    .cloned()
+                    .ok_or_else(|| PortError::EntryNotSet {
+                        port: port.into(),
+                        key: key.to_string(),
+                    })
+            }
+        }
+    }
+
+    pub fn get_input<T: PortValue>(&self, id: NodeId, port: &str) -> Result<T, PortError> {
+        let conv = |r: Result<T, String>| {
+            r.map_err(|reason| PortError::Conversion {
+                port: port.into(),
+                reason,
+            })
+        };
+        match self.binding(id, port) {
+            None => Err(PortError::NotDeclared { port: port.into() }),
+            Some(PortBinding::Unset) => Err(PortError::Unbound { port: port.into() }),
+            Some(PortBinding::Literal { raw, value }) => conv(match value {
+                Some(v) => T::from_value(v),
+                None => T::parse(raw),
+            }),
+            Some(PortBinding::Entry { id, key }) => match self.blackboard.get(*id) {
+                Some(v) => conv(T::from_value(v)),
+                None => Err(PortError::EntryNotSet {
+                    port: port.into(),
+                    key: key.to_string(),
+                }),
+            },
+        }
+    }
+
+    pub fn set_output(&mut self, id: NodeId, port: &str, v: Value) -> Result<(), PortError> {
+        match self.binding(id, port) {
+            None => Err(PortError::NotDeclared { port: port.into() }),
+            Some(PortBinding::Unset) => Err(PortError::Unbound { port: port.into() }),
+            Some(PortBinding::Literal { raw, .. }) => Err(PortError::NotAnEntry {
+                port: port.into(),
+                value: raw.to_string(),
+            }),
+            Some(PortBinding::Entry { id, .. }) => {
+                let id = *id;
+                let v = match (&self.blackboard.entry(id).ty, &v) {
+                    (Some(t), Value::Str(s)) if t.strongly_typed && t.name != "std::string" => {
+                        t.parse(s).map_err(|reason| PortError::Conversion {
+                            port: port.into(),
+                            reason,
+                        })?
+                    }
+                    _ => v,
+                };
+                self.blackboard.set(id, v);
+                Ok(())
+            }
+        }
+    }
+
+    // ----- the node table -----------------------------------------------------------------
+
+    pub fn node_path(&self, id: NodeId) -> &str {
+        &self.nodes[id.0 as usize].path
+    }
+    pub fn node_name(&self, id: NodeId) -> &str {
+        &self.nodes[id.0 as usize].name
+    }
+    pub fn node_scope(&self, id: NodeId) -> ScopeId {
+        self.nodes[id.0 as usize].scope
+    }
+    #[inline]
+    pub fn children(&self, id: NodeId) -> &[NodeId] {
+        let h = &self.hot[id.0 as usize];
+        &self.child_ids[h.first_child as usize..(h.first_child + h.n_children) as usize]
+    }
+}
