@@ -40,7 +40,7 @@ impl Transition<'_> {
     }
 }
 
-/// Receives every transition of a tree it is added to ([`Tree::add_observer`]).
+/// Receives every transition of a tree it is added to (`Tree::add_observer`).
 pub trait Observer: Send {
     fn on_transition(&mut self, t: &Transition<'_>);
 }
