@@ -208,6 +208,66 @@ pub enum ExperimentCommand {
     /// The paper's §V experiments: Tables II–IV and Figs. 8–10, 12–14, with the paper's
     /// numbers beside ours.
     Paper(PaperArgs),
+    /// The flip on N worlds drawn around the paper's plates: success rate with its 95 %
+    /// interval, failure taxonomy, reproducers, plots (docs/sweep.md).
+    Sweep(SweepArgs),
+    /// Combine the shards of a sweep (`--shard I/N` runs) into its results.
+    Merge(MergeArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Worlds in the sweep.
+    #[arg(long, default_value_t = 200)]
+    pub n: u64,
+    /// Seed of the worlds' draws: the same seed gives the same worlds and outcomes.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worlds run at once, each its own process (default: the number of cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Run one slice: I/N (0-based; worlds whose index is I modulo N), or `auto` / `auto/N`
+    /// from SLURM_ARRAY_TASK_ID (less SLURM_ARRAY_TASK_MIN; N from SLURM_ARRAY_TASK_COUNT) or
+    /// JOB_COMPLETION_INDEX. Writes the partial result DIR/shard.json.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Where the summary, plots, reproducers and every world's files go.
+    #[arg(long, default_value = "out/sweep")]
+    pub out: PathBuf,
+    /// The tree every world runs.
+    #[arg(long, default_value = "trees/flip_plate.xml")]
+    pub tree: PathBuf,
+    /// A YAML file of the distribution's keys (the others keep their defaults).
+    #[arg(long, value_name = "FILE.yaml")]
+    pub distribution: Option<PathBuf>,
+    /// Change one key of the distribution, e.g. `mu_finger=[0.05, 0.3]`; repeatable.
+    #[arg(long = "dist", value_name = "KEY=VALUE")]
+    pub dist: Vec<String>,
+    /// Override a scenario value in every world, e.g. `planner.goal_samples=200`; repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Wall-clock bound of one world's run (s): a run still going is killed and counted as
+    /// crashed.
+    #[arg(long, default_value_t = 600)]
+    pub timeout_s: u64,
+    /// Print the distribution (defaults, file and --dist applied) as YAML and exit.
+    #[arg(long)]
+    pub show_distribution: bool,
+    /// No progress bar or per-world lines.
+    #[arg(long)]
+    pub quiet: bool,
+    #[command(flatten)]
+    pub plugins: PluginArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' output directories (each with its shard.json).
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Where the merged summary, plots and reproducers go.
+    #[arg(long, default_value = "out/sweep")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]

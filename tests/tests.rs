@@ -11,5 +11,6 @@ mod run_sim;
 mod run_ur3e;
 mod scenario_runner;
 mod support;
+mod sweep;
 mod tree_files;
 mod validation;

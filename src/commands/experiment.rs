@@ -1,6 +1,7 @@
 //! `hoist experiment paper`: checks the options, runs [`crate::experiment::run_paper`], prints
 //! where the files went and Table II. Exit 0 when every run reached its threshold, 1 when some
-//! did not (the files are written either way), 2 on bad input.
+//! did not (the files are written either way), 2 on bad input. `sweep` and `merge` are in
+//! [`super::sweep`].
 
 use std::path::{Path, PathBuf};
 
@@ -13,12 +14,14 @@ use crate::experiment::{PaperConfig, run_paper, tables};
 pub fn run(args: &ExperimentArgs) -> Outcome {
     match &args.which {
         ExperimentCommand::Paper(a) => paper(a),
+        ExperimentCommand::Sweep(a) => super::sweep::sweep(a),
+        ExperimentCommand::Merge(a) => super::sweep::merge(a),
     }
 }
 
 /// `acrylic` → `scenarios/acrylic.yaml`; a path (with a `/` or a `.yaml`/`.yml` ending) is
 /// taken as it is, and named by its file stem.
-fn plate(spec: &str) -> Result<Plate, String> {
+pub(crate) fn plate(spec: &str) -> Result<Plate, String> {
     let spec = spec.trim();
     if spec.is_empty() {
         return Err("an empty plate name".into());

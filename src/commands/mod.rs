@@ -7,6 +7,7 @@ mod experiment;
 mod ik;
 mod nodes;
 mod run;
+mod sweep;
 pub mod test;
 pub mod tick;
 mod ur3e;

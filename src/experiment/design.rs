@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The four weight settings of Table II, in the paper's order: ω = [length, load, grasps].
 pub const TABLE_WEIGHTS: [[f64; 3]; 4] = [
@@ -56,7 +56,7 @@ pub const GOAL_FIGURES: [GoalFigure; 4] = [
 ];
 
 /// An axis-aligned box in the robot's workspace (mm), like a scenario's `obstacles:` entry.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ObstacleBox {
     pub center_mm: [f64; 3],
     pub size_mm: [f64; 3],

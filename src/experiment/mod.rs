@@ -20,6 +20,7 @@ pub mod design;
 pub mod goals;
 pub mod paper;
 pub mod runner;
+pub mod sweep;
 pub mod tables;
 pub mod tumbling;
 

@@ -2,9 +2,11 @@
 //! system fonts needed).
 
 mod goals;
+mod sweep;
 mod tumble;
 
 pub use goals::{BoxMm, GoalPlot, GoalStyle, goals_svg};
+pub use sweep::success_svg;
 pub use tumble::{
     ARROW_MIN_N, GridPanel, TumbleStyle, tumble_grid_svg, tumble_svg, write_tumble_svg,
 };
