@@ -9,11 +9,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use hoist::run::Session;
 use hoist_robot::ArmId;
+use hoist_skills::lifting::{ActionInput, ActionSettings, LiftMemory, Mode, Weights, plan_action};
+use hoist_skills::lifting::{ScoreRequest, score_pairs};
 use hoist_skills::perception::{RopeFitParams, fit_rope};
-use hoist_skills::pulling::{
-    ActionInput, ActionSettings, LiftMemory, Mode, Weights, measure, plan_action,
-};
-use hoist_skills::score_goals::{ScoreRequest, score_pairs};
+use hoist_skills::support::measure;
 
 fn pulling_action(c: &mut Criterion) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -34,7 +33,7 @@ fn pulling_action(c: &mut Criterion) {
     )
     .expect("the rope is seen")
     .rope;
-    let m = measure(&ctx.backend).expect("joints");
+    let m = measure(&ctx).expect("joints");
     let settings = ActionSettings::new(&ctx);
     let request = |seed| ScoreRequest {
         arm: ArmId::Right,

@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use hoist_robot::Layout;
 use hoist_skills::perception::{
-    PlateFitParams, PlateModel, Region, RopeFitParams, fit_plate, fit_rope,
+    PlateBox, PlateFitParams, Region, RopeFitParams, fit_plate, fit_rope,
 };
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
     let size = PLYWOOD;
     let pivot = Point3::new(0.58, layout.table.y[1] - size.h - 0.05, layout.table.top_z);
     let region = Region::plate_sweep(&pivot, size.l, size.h, size.w, 0.05);
-    let model = PlateModel {
+    let model = PlateBox {
         pivot,
         h: size.h,
         l: size.l,

@@ -4,9 +4,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hoist_skills::tumble::{
-    ForceSolver, PlateModel, PlatePose, RopeState, SequenceProblem, TumblePlanner, TumbleSettings,
-    TumbleSite,
+use hoist_skills::support::PlateModel;
+use hoist_skills::tumbling::optimiser::{
+    ForceSolver, PlatePose, RopeState, SequenceProblem, TumblePlanner, TumbleSettings, TumbleSite,
 };
 use nalgebra::{Point3, Vector2};
 

@@ -28,7 +28,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use hoist_robot::ArmId;
-use hoist_skills::pulling::GoalRegion;
+use hoist_skills::lifting::GoalRegion;
 use serde::Serialize;
 
 use crate::plots::{self, BoxMm, GoalPlot, GridPanel};

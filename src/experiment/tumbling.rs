@@ -1,5 +1,5 @@
 //! The tumbling ablations of Figs. 12–14, planned offline with the tumbling planner
-//! ([`hoist_skills::tumble`]) as the paper does: one column per plate (its scenario's model,
+//! ([`hoist_skills::tumbling::optimiser`]) as the paper does: one column per plate (its scenario's model,
 //! placement and threshold tilt as the start), one row per variant of the constraints or the
 //! parameters.
 //!
@@ -16,9 +16,8 @@
 
 use std::time::Instant;
 
-use hoist_skills::tumble::{
-    ComPosition, HookCorner, PlateModel, TumblePlan, TumblePlanner, TumbleSettings, TumbleSite,
-};
+use hoist_skills::support::{ComPosition, HookCorner, PlateModel};
+use hoist_skills::tumbling::optimiser::{TumblePlan, TumblePlanner, TumbleSettings, TumbleSite};
 use serde::Serialize;
 
 use crate::run::{plate_knowledge, plate_model};

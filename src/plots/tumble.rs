@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use hoist_skills::tumble::{ContactEdge, PlatePose, TumblePlan};
+use hoist_skills::tumbling::optimiser::{ContactEdge, PlatePose, TumblePlan};
 use nalgebra::Vector2;
 use plotters::prelude::*;
 
@@ -387,7 +387,8 @@ pub fn write_tumble_svg(plan: &TumblePlan, path: &Path) -> Result<(), PlotError>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hoist_skills::tumble::{PlateModel, TumblePlanner, TumbleSettings, TumbleSite};
+    use hoist_skills::support::PlateModel;
+    use hoist_skills::tumbling::optimiser::{TumblePlanner, TumbleSettings, TumbleSite};
     use nalgebra::Point3;
 
     fn colour(c: RGBColor) -> String {

@@ -8,7 +8,7 @@ use super::rr::{
     Quaternion, Rgba32, ViewCoordinates,
 };
 use hoist_robot::{ArmId, CollisionShape, Primitive, Robot, SceneBox};
-use hoist_skills::context::SkillContext;
+use hoist_skills::support::SkillContext;
 
 use super::convert::{self, point, transform, vector};
 use super::stream::Stream;

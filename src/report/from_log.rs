@@ -1,11 +1,11 @@
 //! Reading the skills' log into the report's records.
 //!
 //! The pulling actions are the skills' typed [`PullRecord`]s and are taken as they are (one
-//! schema, [`hoist_skills::context::PullRecord`]); the tilts DetectPlate measured too. The
+//! schema, [`hoist_skills::records::PullRecord`]); the tilts DetectPlate measured too. The
 //! tumble's record is JSON written by its skill and is read leniently into a [`TumbleRecord`]:
 //! a record that does not fit is left out with a warning in the report, never silently.
 
-use hoist_skills::context::SkillLog;
+use hoist_skills::records::SkillLog;
 use serde_json::Value;
 
 use super::records::{PullRecord, TumbleRecord};

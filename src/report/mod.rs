@@ -3,7 +3,7 @@
 //!
 //! `plate` and the simulator's numbers in `summary` are measured (the simulator's ground truth,
 //! or the last DetectPlate on the real robot) — never taken from what the planner believed.
-//! `pulls` and `tumble` are the records the skills append to [`hoist_skills::context::SkillLog`],
+//! `pulls` and `tumble` are the records the skills append to [`hoist_skills::records::SkillLog`],
 //! read leniently ([`from_log`]).
 
 mod document;

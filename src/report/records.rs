@@ -1,13 +1,13 @@
 //! Typed records of what the crane skills did, as SPEC §7 spells them.
 //!
 //! The pulling actions (`pulls`) are the skills' own typed records, re-exported here:
-//! [`hoist_skills::context::PullRecord`] is the one schema, written by Pull and Regrip and read
+//! [`hoist_skills::records::PullRecord`] is the one schema, written by Pull and Regrip and read
 //! by the report as it is. The tumbling push (`tumble`) is stored by its skill as JSON; its
 //! record is read here leniently: every field is optional, so a skill that does not know a
 //! value leaves it out; fields beyond these are kept as they are.
 
-pub use hoist_skills::context::{PullKind, PullRecord};
-pub use hoist_skills::pulling::{PlanningTimes, Quality};
+pub use hoist_skills::records::{PlanningTimes, Quality};
+pub use hoist_skills::records::{PullKind, PullRecord};
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 

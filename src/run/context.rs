@@ -6,8 +6,9 @@ use std::sync::{Arc, Mutex};
 
 use hoist_robot::{GraspSet, Layout, Robot, SceneBox, SharedBackend};
 use hoist_sim::{Com, HookCorner, PlateSpec};
-use hoist_skills::context::{PlateKnowledge, SkillContext, SkillLog};
-use hoist_skills::tumble::{ComPosition, HookCorner as PlannerHook, PlateModel};
+use hoist_skills::records::SkillLog;
+use hoist_skills::support::{ComPosition, HookCorner as PlannerHook, PlateModel};
+use hoist_skills::support::{PlateKnowledge, SkillContext};
 use hoist_skills::viz::Viz;
 use nalgebra::{Point3, Vector3};
 

@@ -51,7 +51,7 @@ impl Progress {
     }
 
     /// Print the pulling actions recorded since the last call, one line each.
-    pub fn actions(&mut self, pulls: &[hoist_skills::context::PullRecord]) {
+    pub fn actions(&mut self, pulls: &[hoist_skills::records::PullRecord]) {
         let Some(bar) = &self.bar else { return };
         for (k, p) in pulls.iter().enumerate().skip(self.shown) {
             bar.println(format!(

@@ -226,7 +226,7 @@ fn finish_files(req: &RunRequest, result: &mut RunResult) {
     if let (Some(p), Some(plan)) = (&req.report, plan) {
         // The tumbling trajectory's plot next to the report (the plan itself stays out of it).
         let svg = p.with_extension("tumble.svg");
-        let written = serde_json::from_value::<hoist_skills::tumble::TumblePlan>(plan)
+        let written = serde_json::from_value::<hoist_skills::tumbling::optimiser::TumblePlan>(plan)
             .map_err(|e| e.to_string())
             .and_then(|plan| {
                 crate::plots::write_tumble_svg(&plan, &svg).map_err(|e| e.to_string())

@@ -5,7 +5,7 @@ use std::sync::{Arc, Mutex};
 use hoist_engine::Resources;
 use hoist_robot::{ArmId, SharedBackend};
 use hoist_sim::Sim;
-use hoist_skills::context::SkillContext;
+use hoist_skills::support::SkillContext;
 use hoist_ur3e::{RobotFile, Ur3eBackend};
 use nalgebra::Vector3;
 

@@ -25,7 +25,7 @@ pub struct Attach {
     /// Wraps the back end that the skills and the clock use (the simulator's ground truth is
     /// still read unwrapped).
     pub backend: Option<Box<dyn FnOnce(SharedBackend) -> SharedBackend>>,
-    /// The planners' sink ([`hoist_skills::context::SkillContext::viz`]).
+    /// The planners' sink ([`hoist_skills::support::SkillContext::viz`]).
     pub viz: Viz,
 }
 

@@ -17,8 +17,8 @@ use nalgebra::{
 };
 
 use super::cartesian::{MAX_SAMPLE_JUMP, ik_near};
-use crate::context::PlateKnowledge;
-use crate::tumble::{PlatePose, PushCandidate, RopeAction, TumblePlan};
+use crate::support::PlateKnowledge;
+use crate::tumbling::optimiser::{PlatePose, PushCandidate, RopeAction, TumblePlan};
 
 /// How far the pad tip is commanded into the face (m): it keeps contact in the simulator's
 /// contact model and on a real, slightly compliant plate.
@@ -126,7 +126,7 @@ pub struct PushPose {
     pub in_plate: UnitQuaternion<f64>,
 }
 
-/// The pushing arm's kinematic check, for [`crate::tumble::TumblePlanner::plan_checked`].
+/// The pushing arm's kinematic check, for [`crate::tumbling::optimiser::TumblePlanner::plan_checked`].
 pub struct PushReach {
     pub arm: ArmId,
     scene: PlanningScene,

@@ -1,7 +1,7 @@
 //! Hand over hand: one arm holds the loaded rope while the other takes it over, then moves it
 //! along the straight line toward the guide sheave (paying rope out: the plate goes down) or
 //! away from it (taking rope in). Each round is planned from the measured state and carried out
-//! as [`Step`]s by the pulling executor, which keeps SPEC §4's invariant: the holder lets go only
+//! as [`Step`]s by the pulling executor, which keeps the invariant: the holder lets go only
 //! once the taker holds.
 
 use hoist_robot::ik::wrap_near;
@@ -9,7 +9,7 @@ use hoist_robot::{ArmId, Joints, PlanningScene, RrtConfig, rrt_connect, time_par
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::cartesian::{at_speed, ik_free_sorted, line_path, log_no_path, timed};
-use crate::pulling::Step;
+use crate::support::Step;
 
 /// The gripper's opening while it approaches the rope (m).
 pub const OPEN_WIDTH: f64 = 0.085;

@@ -1,15 +1,12 @@
 //! Re-measuring the plate's tilt from the scene camera while tumbling and returning (the
 //! paper's monitoring by vision), with the same fit as DetectPlate.
 
-use crate::context::SkillContext;
-use crate::perception::{PlateFitParams, PlateModel, Region, fit_plate};
+use crate::perception::{PlateBox, PlateFitParams, Region, fit_plate};
+use crate::support::SkillContext;
 
 /// The plate's tilt (rad) from one camera frame, `hint` (rad) the expected tilt.
 pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, String> {
-    let cloud = ctx
-        .backend
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
+    let cloud = crate::support::lock_backend(&ctx)
         .point_cloud()
         .map_err(|e| format!("no camera frame: {e}"))?;
     let k = &ctx.plate;
@@ -18,7 +15,7 @@ pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, Str
         pivot_axis: k.pivot_axis(),
         region: Some(Region::plate_sweep(&k.pivot_mid, m.l, m.h, m.w, 0.05)),
         tilt_hint: Some(hint),
-        model: Some(PlateModel {
+        model: Some(PlateBox {
             pivot: k.pivot_mid,
             h: m.h,
             l: m.l,

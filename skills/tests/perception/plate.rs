@@ -4,7 +4,7 @@
 
 use hoist_robot::Layout;
 use hoist_skills::perception::{
-    PerceptionError, PlateFit, PlateFitParams, PlateModel, Region, SeenFace, fit_plate,
+    PerceptionError, PlateBox, PlateFit, PlateFitParams, Region, SeenFace, fit_plate,
     tilt_about_axis,
 };
 use nalgebra::{Isometry3, Point3, Vector3};
@@ -25,10 +25,10 @@ pub fn pivot(size: PlateSize) -> Point3<f64> {
 }
 
 /// What DetectPlate knows about a plate: where it can be, and its box.
-pub fn known(size: PlateSize) -> (Region, PlateModel) {
+pub fn known(size: PlateSize) -> (Region, PlateBox) {
     let p = pivot(size);
     let region = Region::plate_sweep(&p, size.l, size.h, size.w, 0.05);
-    let model = PlateModel {
+    let model = PlateBox {
         pivot: p,
         h: size.h,
         l: size.l,
@@ -422,7 +422,7 @@ fn invalid_parameters_name_the_field() {
         ),
         (
             PlateFitParams {
-                model: Some(PlateModel {
+                model: Some(PlateBox {
                     h: 0.0,
                     ..base.model.unwrap()
                 }),

@@ -3,7 +3,8 @@
 //! raise the cost; where a constraint was active, dropping it must change the trajectory the
 //! way the paper describes.
 
-use hoist_skills::tumble::{PlateModel, TumblePlan, TumbleSettings};
+use hoist_skills::support::PlateModel;
+use hoist_skills::tumbling::optimiser::{TumblePlan, TumbleSettings};
 
 use crate::common::{base_plan, check_plan, plan};
 

@@ -1,9 +1,10 @@
 //! Shared fixtures: the paper's plates on the default layout, and the invariants every plan
 //! must satisfy.
 
-use hoist_skills::tumble::{
-    ContactEdge, ForceState, PlateModel, PlatePose, RopeAction, TumblePlan, TumblePlanner,
-    TumbleSettings, TumbleSite, cross2,
+use hoist_skills::support::PlateModel;
+use hoist_skills::tumbling::optimiser::{
+    ContactEdge, ForceState, PlatePose, RopeAction, TumblePlan, TumblePlanner, TumbleSettings,
+    TumbleSite, cross2,
 };
 use std::sync::OnceLock;
 

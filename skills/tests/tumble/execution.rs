@@ -2,7 +2,7 @@
 //! out as the hook moves), the fingertip placement and the rope grasps.
 
 use hoist_robot::{ArmId, Layout, Robot};
-use hoist_skills::tumble::RopeAction;
+use hoist_skills::tumbling::optimiser::RopeAction;
 use hoist_skills::tumbling::push::{Fingertip, resample, rope_profile};
 use hoist_skills::tumbling::rope_hands::rope_grasps;
 use nalgebra::{Point3, UnitQuaternion, Vector3};

@@ -1,9 +1,10 @@
 //! The force problem of one instant: closed-form equilibria, an independent brute-force
 //! minimiser, and the physics of which states can exist where.
 
-use hoist_skills::tumble::{
-    ContactEdge, ForceFailure, ForceSolver, ForceState, PlateModel, PlatePose, RopeAction,
-    RopeState, TumblePlanner, TumbleSettings, cross2,
+use hoist_skills::support::PlateModel;
+use hoist_skills::tumbling::optimiser::{
+    ContactEdge, ForceFailure, ForceSolver, ForceState, PlatePose, RopeAction, RopeState,
+    TumblePlanner, TumbleSettings, cross2,
 };
 use nalgebra::Vector2;
 

@@ -3,8 +3,9 @@
 
 use std::collections::HashSet;
 
-use hoist_skills::tumble::{
-    PlateModel, PushCandidate, SequenceBlock, TumbleError, TumblePlanner, TumbleSettings,
+use hoist_skills::support::PlateModel;
+use hoist_skills::tumbling::optimiser::{
+    PushCandidate, SequenceBlock, TumbleError, TumblePlanner, TumbleSettings,
 };
 
 use crate::common::{base_plan, check_plan, site};

@@ -1,9 +1,10 @@
 //! Whole plans: the paper's three plates, the §V-B.3 variants (μ1 = 0.05, quarter-point com,
 //! the other hook corner), the report section, and the failures a user can meet.
 
-use hoist_skills::tumble::{
-    ComPosition, ContactEdge, HookCorner, Infeasibility, PlateModel, RopeAction, RopeState,
-    TumbleError, TumblePlanner, TumbleSettings, TumbleSite,
+use hoist_skills::support::{ComPosition, HookCorner, InvalidPlate, PlateModel};
+use hoist_skills::tumbling::optimiser::{
+    ContactEdge, Infeasibility, RopeAction, RopeState, TumbleError, TumblePlanner, TumbleSettings,
+    TumbleSite,
 };
 use nalgebra::{Point3, Vector3};
 
@@ -102,7 +103,7 @@ fn the_report_section_has_the_spec_fields() {
     );
     // The whole plan round-trips through JSON.
     let json = serde_json::to_string(plan).unwrap();
-    let back: hoist_skills::tumble::TumblePlan = serde_json::from_str(&json).unwrap();
+    let back: hoist_skills::tumbling::optimiser::TumblePlan = serde_json::from_str(&json).unwrap();
     assert_eq!(back.instants.len(), plan.instants.len());
 }
 
@@ -286,7 +287,10 @@ fn bad_inputs_are_named() {
     };
     let err = planner.plan(&light, &site, 1.0).unwrap_err();
     assert!(
-        matches!(err, TumbleError::InvalidPlate { field: "mass", .. }),
+        matches!(
+            err,
+            TumbleError::InvalidPlate(InvalidPlate { field: "mass", .. })
+        ),
         "{err}"
     );
 
@@ -296,7 +300,10 @@ fn bad_inputs_are_named() {
     };
     let err = planner.plan(&outside, &site, 1.0).unwrap_err();
     assert!(
-        matches!(err, TumbleError::InvalidPlate { field: "com.u", .. }),
+        matches!(
+            err,
+            TumbleError::InvalidPlate(InvalidPlate { field: "com.u", .. })
+        ),
         "{err}"
     );
 

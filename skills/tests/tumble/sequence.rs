@@ -1,6 +1,6 @@
 //! The sequence DP against exhaustive search, and its explanations when nothing fits.
 
-use hoist_skills::tumble::{Blocked, SequenceBlock, SequenceProblem};
+use hoist_skills::tumbling::optimiser::{Blocked, SequenceBlock, SequenceProblem};
 use nalgebra::Vector2;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -1,0 +1,213 @@
+//! What SwitchArm, Pull and Regrip share as behaviour-tree nodes: reading their common ports,
+//! planning on start, polling the executor while RUNNING, halting, and remembering failures.
+
+use std::sync::Arc;
+
+use hoist_engine::{NodeError, PortDef, PortError, TickCtx, TickResult};
+use hoist_robot::ArmId;
+
+use super::action::{ActionInput, ActionPlan, ActionSettings, Mode, plan_action};
+use super::init_goal::InitGoalPairs;
+use super::memory::LiftMemory;
+use super::prediction::TiltPrediction;
+use crate::support::SkillContext;
+use crate::support::{
+    Executor, Progress, Seeds, SkillError, arm_input, measure, skill_context, with_backend,
+};
+
+/// The ports every action node has besides its arm.
+pub fn common_ports() -> Vec<PortDef> {
+    vec![
+        PortDef::input::<InitGoalPairs>("pairs").doc("ScoreGoals' ranked init-goal pairs for the arm"),
+        PortDef::input::<TiltPrediction>("prediction")
+            .optional()
+            .doc("PredictAngle's prediction: pulls are shortened to stay below the threshold"),
+        PortDef::inout::<LiftMemory>("memory")
+            .optional()
+            .doc("the lift's memory: pulls made, invalidated grasp points"),
+        PortDef::input::<f64>("hand_force_max_n")
+            .default("30")
+            .doc("a hand force above this aborts the action (N)"),
+        PortDef::input::<f64>("pull_speed_mm_s")
+            .default("100")
+            .doc("hand speed of the pull (mm/s)"),
+        PortDef::input::<bool>("check_hand_over")
+            .default("true")
+            .doc("pass over pulls after which the other arm cannot take the rope (not the last pull)"),
+    ]
+}
+
+/// Inputs read on start.
+pub struct Inputs {
+    pub pairs: Arc<InitGoalPairs>,
+    pub prediction: Option<TiltPrediction>,
+    pub memory: Option<LiftMemory>,
+    pub force_limit_n: f64,
+    pub settings: ActionSettings,
+}
+
+fn opt<T: hoist_engine::PortValue>(t: &TickCtx<'_>, port: &str) -> Result<Option<T>, NodeError> {
+    match t.get_input_opt::<T>(port) {
+        Ok(v) => Ok(v),
+        Err(PortError::EntryNotSet { .. }) => Ok(None),
+        Err(e) => Err(e.into()),
+    }
+}
+
+impl Inputs {
+    pub fn read(t: &TickCtx<'_>, ctx: &SkillContext) -> Result<Inputs, NodeError> {
+        let mut settings = ActionSettings::new(ctx);
+        settings.motion.pull_speed_m_s = t.get_input::<f64>("pull_speed_mm_s")? * 1e-3;
+        settings.check_hand_over = t.get_input("check_hand_over")?;
+        Ok(Inputs {
+            pairs: t.get_input_arc::<InitGoalPairs>("pairs")?,
+            prediction: opt(t, "prediction")?,
+            // An unset memory is an empty one: the first action of a lift starts it.
+            memory: Some(opt::<LiftMemory>(t, "memory")?.unwrap_or_default()),
+            force_limit_n: t.get_input("hand_force_max_n")?,
+            settings,
+        })
+    }
+}
+
+/// An action being carried out.
+pub struct Running {
+    pub ctx: Arc<SkillContext>,
+    pub arm: ArmId,
+    pub inputs: Inputs,
+    pub plan: ActionPlan,
+    pub exec: Executor,
+    /// Back-end clock at the start (s).
+    pub started_s: f64,
+}
+
+/// Plan `mode` for `arm` and start it. On a planning failure the initial grasp point is
+/// invalidated in `memory` (paper §IV-D) and the error returned.
+pub fn start(
+    ctx: Arc<SkillContext>,
+    arm: ArmId,
+    mode: Mode,
+    mut inputs: Inputs,
+    seeds: &mut Seeds,
+) -> Result<Running, Box<(SkillError, Option<LiftMemory>)>> {
+    let m = match measure(&ctx) {
+        Ok(m) => m,
+        Err(e) => return Err(Box::new((e.into(), None))),
+    };
+    let tilt = inputs.pairs.tilt_deg.to_radians();
+    let planned = {
+        let inp = ActionInput {
+            ctx: &ctx,
+            measured: &m,
+            tilt,
+            pairs: &inputs.pairs,
+            prediction: inputs.prediction.as_ref(),
+            settings: &inputs.settings,
+            seed: seeds.next_seed(),
+        };
+        plan_action(&inp, arm, mode)
+    };
+    match planned {
+        Ok(plan) => {
+            tracing::info!(
+                %arm,
+                ?mode,
+                steps = plan.steps.len(),
+                pair = ?plan.pair,
+                pull_mm = plan.pull_m * 1e3,
+                moved_other = plan.moved_other,
+                passed_over = %plan.passed_over,
+                "action planned in {:.1} ms",
+                plan.motion_s * 1e3
+            );
+            let exec = Executor::new(ctx.robot.clone(), plan.steps.clone(), inputs.force_limit_n);
+            Ok(Running {
+                started_s: m.now_s,
+                ctx,
+                arm,
+                inputs,
+                plan,
+                exec,
+            })
+        }
+        Err(e) => {
+            let memory = inputs.memory.take().map(|mut mem| {
+                if matches!(e, SkillError::NoPlan { .. }) {
+                    mem.invalidate(arm, inputs.pairs.init.center(), inputs.pairs.tilt_deg);
+                }
+                mem
+            });
+            Err(Box::new((e, memory)))
+        }
+    }
+}
+
+impl Running {
+    /// Poll the executor.
+    pub fn poll(&mut self) -> Result<Progress, SkillError> {
+        let exec = &mut self.exec;
+        with_backend(&self.ctx, |be| exec.poll(be))
+    }
+
+    /// Stop the arms of this action (grippers keep what they hold).
+    pub fn halt(&mut self) {
+        let exec = &mut self.exec;
+        let _ = with_backend(&self.ctx, |be| {
+            exec.halt(be);
+            Ok(())
+        });
+    }
+
+    /// The memory after a failure of this action: a grasp point where the gripper missed the
+    /// rope is invalidated.
+    pub fn memory_after_failure(&mut self, e: &SkillError) -> Option<LiftMemory> {
+        let mut mem = self.inputs.memory.clone()?;
+        if matches!(
+            e,
+            SkillError::MissedRope { .. } | SkillError::LostRope { .. }
+        ) {
+            mem.invalidate(
+                self.arm,
+                self.inputs.pairs.init.center(),
+                self.inputs.pairs.tilt_deg,
+            );
+        }
+        Some(mem)
+    }
+
+    /// Back-end clock now (s).
+    pub fn now_s(&self) -> f64 {
+        crate::support::lock_backend(&self.ctx).now_s()
+    }
+}
+
+/// Write `memory` back when the node has the port connected.
+pub fn write_memory(t: &mut TickCtx<'_>, memory: Option<LiftMemory>) -> Result<(), NodeError> {
+    if let Some(m) = memory
+        && t.port_entry("memory").is_some()
+    {
+        t.set_output("memory", m)?;
+    }
+    Ok(())
+}
+
+/// The start Pull, Regrip and SwitchArm share: the skill context, the arm named by the port
+/// `arm_port`, the common inputs, then the action's plan. `Err(result)` is what the node
+/// returns when it cannot start: the planner's failure (the memory it updated written back,
+/// the reason as FAILURE) or a port or context error.
+pub fn start_node(
+    t: &mut TickCtx<'_>,
+    seeds: &mut Option<Seeds>,
+    arm_port: &str,
+    mode: Mode,
+) -> Result<Running, TickResult> {
+    let ctx = skill_context(t).map_err(Err)?;
+    let seeds = seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
+    let arm = arm_input(t, arm_port).map_err(Err)?;
+    let inputs = Inputs::read(t, &ctx).map_err(Err)?;
+    start(ctx, arm, mode, inputs, seeds).map_err(|failed| {
+        let (e, memory) = *failed;
+        write_memory(t, memory)?;
+        t.fail_with(e.to_string())
+    })
+}

@@ -1,0 +1,331 @@
+//! Carrying out a planned action through the back end, one tick at a time: gripper commands,
+//! timed joint trajectories, settling, and the hand-over's guards — with every holding hand's
+//! force watched against the limit. Nothing here blocks: [`Executor::poll`] starts what is due,
+//! checks what runs, and returns.
+//!
+//! The invariant of the task (the loaded rope is never unheld) is enforced here, at the moment a gripper opens, from measured
+//! states: an arm that holds the rope opens only if the other arm holds it too (its gripper
+//! reports the rope between its fingers) or the rope carries no load.
+
+use hoist_robot::{ArmId, Backend, GripperCommand, JointTrajectory, Joints, MotionState, Robot};
+use nalgebra::Point3;
+
+use super::error::SkillError;
+
+/// A hand force below this (N) means the rope carries no load (the plate lies flat).
+pub const UNLOADED_N: f64 = 2.0;
+/// A trajectory's first waypoint may be this far from the measured joints (rad).
+const START_TOLERANCE: f64 = 1e-3;
+
+/// One step of an action.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Step {
+    /// Open `arm`'s gripper (refused if that would leave the loaded rope unheld).
+    Open(ArmId),
+    /// Close `arm`'s gripper on the rope; it must catch it.
+    Close(ArmId),
+    /// Wait (s).
+    Settle(f64),
+    /// `arm` must still hold the rope (after the grip has settled).
+    VerifyHold(ArmId, &'static str),
+    /// `arm` lets go of the rope; `keeper` must hold it before and after.
+    Release { arm: ArmId, keeper: ArmId },
+    /// Execute a trajectory; `pull` marks the pulling motion (distance and force are measured
+    /// over it).
+    Move {
+        arm: ArmId,
+        what: &'static str,
+        trajectory: JointTrajectory,
+        pull: bool,
+    },
+}
+
+impl Step {
+    fn arm(&self) -> Option<ArmId> {
+        match self {
+            Step::Open(a) | Step::Close(a) | Step::VerifyHold(a, _) => Some(*a),
+            Step::Release { arm, .. } | Step::Move { arm, .. } => Some(*arm),
+            Step::Settle(_) => None,
+        }
+    }
+}
+
+/// What a pulling motion did, measured.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PullMeasure {
+    /// Grasp centre when the pull started and when it ended (m).
+    pub from: Option<Point3<f64>>,
+    pub to: Option<Point3<f64>>,
+    /// Largest hand force of the pulling arm during the pull (N).
+    pub max_force_n: f64,
+    /// Back-end clock at the start and end of the pull (s).
+    pub start_s: f64,
+    pub end_s: f64,
+}
+
+/// Runs the steps of an action.
+pub struct Executor {
+    steps: Vec<Step>,
+    next: usize,
+    /// The step in progress, with when it started (s).
+    current: Option<(Step, f64)>,
+    pub force_limit_n: f64,
+    /// Largest hand force of each arm while it held the rope (N).
+    pub max_force_n: [f64; 2],
+    pub pull: PullMeasure,
+    robot: std::sync::Arc<Robot>,
+}
+
+/// Progress of an executor.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Progress {
+    Running,
+    Done,
+}
+
+impl Executor {
+    pub fn new(robot: std::sync::Arc<Robot>, steps: Vec<Step>, force_limit_n: f64) -> Executor {
+        Executor {
+            steps,
+            next: 0,
+            current: None,
+            force_limit_n,
+            max_force_n: [0.0; 2],
+            pull: PullMeasure::default(),
+            robot,
+        }
+    }
+
+    /// The steps not yet finished (for messages).
+    pub fn remaining(&self) -> usize {
+        self.steps.len() - self.next + usize::from(self.current.is_some())
+    }
+
+    /// Advance: check the running step, start the following ones that are due.
+    pub fn poll(&mut self, be: &mut dyn Backend) -> Result<Progress, SkillError> {
+        self.watch_forces(be)?;
+        loop {
+            if let Some((step, started)) = self.current.take()
+                && !self.finished(be, &step, started)?
+            {
+                self.current = Some((step, started));
+                return Ok(Progress::Running);
+            }
+            let Some(step) = self.steps.get(self.next).cloned() else {
+                return Ok(Progress::Done);
+            };
+            self.next += 1;
+            let now = be.now_s();
+            self.start(be, &step)?;
+            self.current = Some((step, now));
+        }
+    }
+
+    /// Stop every arm this action moves; grippers keep their state.
+    pub fn halt(&mut self, be: &mut dyn Backend) {
+        let mut arms: Vec<ArmId> = self.steps.iter().filter_map(Step::arm).collect();
+        arms.dedup();
+        for arm in ArmId::BOTH {
+            if arms.contains(&arm) {
+                let _ = be.halt(arm);
+            }
+        }
+        self.current = None;
+        self.next = self.steps.len();
+    }
+
+    fn watch_forces(&mut self, be: &mut dyn Backend) -> Result<(), SkillError> {
+        for arm in ArmId::BOTH {
+            if !be.gripper_state(arm)?.object_detected {
+                continue;
+            }
+            let f = be.wrench(arm)?.force.norm();
+            let i = arm.index();
+            self.max_force_n[i] = self.max_force_n[i].max(f);
+            if let Some((
+                Step::Move {
+                    arm: a, pull: true, ..
+                },
+                _,
+            )) = &self.current
+                && *a == arm
+            {
+                self.pull.max_force_n = self.pull.max_force_n.max(f);
+            }
+            if f > self.force_limit_n {
+                let during = match &self.current {
+                    Some((Step::Move { what, .. }, _)) => *what,
+                    _ => "while holding the rope",
+                };
+                self.halt(be);
+                return Err(SkillError::ForceLimit {
+                    arm,
+                    force_n: f,
+                    limit_n: self.force_limit_n,
+                    during,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn tcp(&self, be: &mut dyn Backend, arm: ArmId) -> Result<Point3<f64>, SkillError> {
+        let q = be.joint_state(arm)?.q;
+        Ok(Point3::from(
+            self.robot.tcp_pose(arm, &q).translation.vector,
+        ))
+    }
+
+    fn start(&mut self, be: &mut dyn Backend, step: &Step) -> Result<(), SkillError> {
+        match step {
+            Step::Open(arm) => {
+                may_open(be, *arm)?;
+                be.gripper(*arm, GripperCommand::open())?;
+            }
+            Step::Close(arm) => be.gripper(*arm, GripperCommand::close())?,
+            Step::Settle(_) | Step::VerifyHold(..) => {}
+            Step::Release { arm, keeper } => {
+                if !be.gripper_state(*keeper)?.object_detected {
+                    return Err(SkillError::LostRope {
+                        arm: *keeper,
+                        during: "before the hand-over",
+                    });
+                }
+                be.gripper(*arm, GripperCommand::open())?;
+            }
+            Step::Move {
+                arm,
+                trajectory,
+                pull,
+                what,
+            } => {
+                let q = be.joint_state(*arm)?.q;
+                let mut traj = trajectory.clone();
+                let first = traj
+                    .points
+                    .first_mut()
+                    .ok_or_else(|| SkillError::Input(format!("the {what} has no waypoints")))?;
+                if !close_to(&first.q, &q) {
+                    return Err(SkillError::MotionFailed {
+                        arm: *arm,
+                        what,
+                        reason: format!(
+                            "the arm is not where the plan starts (joints {q:.3?}, plan {:.3?})",
+                            first.q
+                        ),
+                    });
+                }
+                first.q = q;
+                if *pull {
+                    self.pull.from = Some(self.tcp(be, *arm)?);
+                    self.pull.start_s = be.now_s();
+                }
+                be.execute(*arm, traj)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn finished(
+        &mut self,
+        be: &mut dyn Backend,
+        step: &Step,
+        started: f64,
+    ) -> Result<bool, SkillError> {
+        Ok(match step {
+            Step::Open(arm) => !be.gripper_state(*arm)?.moving,
+            Step::Close(arm) => {
+                let g = be.gripper_state(*arm)?;
+                if g.moving {
+                    false
+                } else if g.object_detected {
+                    true
+                } else {
+                    return Err(SkillError::MissedRope {
+                        arm: *arm,
+                        width_mm: g.width_m * 1e3,
+                    });
+                }
+            }
+            Step::Settle(s) => be.now_s() - started >= *s,
+            Step::VerifyHold(arm, during) => {
+                if be.gripper_state(*arm)?.object_detected {
+                    true
+                } else {
+                    return Err(SkillError::LostRope { arm: *arm, during });
+                }
+            }
+            Step::Release { arm, keeper } => {
+                if be.gripper_state(*arm)?.moving {
+                    false
+                } else if be.gripper_state(*keeper)?.object_detected {
+                    true
+                } else {
+                    return Err(SkillError::LostRope {
+                        arm: *keeper,
+                        during: "during the hand-over",
+                    });
+                }
+            }
+            Step::Move {
+                arm, what, pull, ..
+            } => match be.motion_state(*arm)? {
+                MotionState::Running { .. } | MotionState::Idle => {
+                    if *pull && !be.gripper_state(*arm)?.object_detected {
+                        self.halt(be);
+                        return Err(SkillError::LostRope {
+                            arm: *arm,
+                            during: "during the pull",
+                        });
+                    }
+                    false
+                }
+                MotionState::Succeeded => {
+                    if *pull {
+                        self.pull.to = Some(self.tcp(be, *arm)?);
+                        self.pull.end_s = be.now_s();
+                    }
+                    true
+                }
+                MotionState::Halted => {
+                    return Err(SkillError::MotionFailed {
+                        arm: *arm,
+                        what,
+                        reason: "halted".into(),
+                    });
+                }
+                MotionState::Failed { reason } => {
+                    if *pull {
+                        self.pull.to = Some(self.tcp(be, *arm)?);
+                        self.pull.end_s = be.now_s();
+                    }
+                    return Err(SkillError::MotionFailed {
+                        arm: *arm,
+                        what,
+                        reason,
+                    });
+                }
+            },
+        })
+    }
+}
+
+fn close_to(a: &Joints, b: &Joints) -> bool {
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x - y).abs() <= START_TOLERANCE)
+}
+
+/// The invariant, checked on measured states: `arm` may open only if it does not hold the
+/// rope, the other arm holds it too, or the rope carries no load.
+pub fn may_open(be: &mut dyn Backend, arm: ArmId) -> Result<(), SkillError> {
+    if !be.gripper_state(arm)?.object_detected || be.gripper_state(arm.other())?.object_detected {
+        return Ok(());
+    }
+    let force_n = be.wrench(arm)?.force.norm();
+    if force_n < UNLOADED_N {
+        Ok(())
+    } else {
+        Err(SkillError::OnlyHolder { arm, force_n })
+    }
+}
