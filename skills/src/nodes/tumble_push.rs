@@ -6,13 +6,14 @@ use std::sync::Arc;
 
 use hoist_engine::{NodeError, NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
 use hoist_robot::{
-    ArmId, Backend, GripperCommand, JointTrajectory, Joints, MotionState, RrtConfig, rrt_connect,
+    ArmId, Backend, GripperCommand, JointTrajectory, Joints, RrtConfig, rrt_connect,
     time_parameterize,
 };
 use nalgebra::{Point3, Translation3, Vector3};
 
 use crate::records::{PushSegment, TumbleRecord};
 use crate::support::SkillContext;
+use crate::support::executor::{PushLimits, PushMeasure};
 use crate::support::{Executor, Measured, Progress, Step, measure, scene};
 use crate::support::{Seeds, skill_context};
 use crate::tumbling::cartesian::{
@@ -74,7 +75,7 @@ enum Phase {
     /// The fingertip onto the first pushing point.
     Approach(Executor),
     /// Both arms along the plan.
-    Push,
+    Push(Executor),
     /// The fingertip backs off.
     Retreat(Executor),
 }
@@ -98,8 +99,6 @@ struct Run {
     /// more of the push follows it.
     stretch: Option<(f64, Vector3<f64>, bool)>,
     seed: u64,
-    /// Recent fingertip and rope-hand force readings (N), for the 0.1 s means the limits apply to.
-    recent: std::collections::VecDeque<(f64, f64, f64)>,
 }
 
 /// The force limits apply to the mean over this window (s), as a wrist F/T sensor's filter: a
@@ -474,7 +473,9 @@ impl Run {
         }
     }
 
-    fn start_push(&mut self) -> Result<(), String> {
+    /// The push of the planned stretch, once the fingertip is on the face: its record opened,
+    /// both arms' trajectories handed to the executor as one [`Step::Push`].
+    fn push_phase(&mut self) -> Result<Phase, String> {
         let Ready {
             plan,
             whole,
@@ -482,23 +483,7 @@ impl Run {
             rope,
             taken,
         } = self.ready.take().ok_or("no push planned")?;
-        let ctx = self.ctx.clone();
-        let mut be = lock(&ctx);
-        for (arm, traj) in [(self.pusher, push), (self.holder, rope)] {
-            let mut traj = traj;
-            let q = be.joint_state(arm).map_err(|e| e.to_string())?.q;
-            if let Some(p) = traj.points.first_mut() {
-                if p.q.iter().zip(&q).any(|(a, b)| (a - b).abs() > 1e-3) {
-                    return Err(format!(
-                        "the {arm} arm is not where the push starts (joints {q:.3?}, plan {:.3?})",
-                        p.q
-                    ));
-                }
-                p.q = q;
-            }
-            be.execute(arm, traj).map_err(|e| e.to_string())?;
-        }
-        let now = be.now_s();
+        let now = lock(&self.ctx).now_s();
         let record = self.record.get_or_insert_with(|| {
             let mut r = whole.record();
             r.pushing_arm = self.pusher.to_string();
@@ -523,89 +508,35 @@ impl Run {
         let more = plan.instants.len() < whole.instants.len()
             && last.tilt < self.ctx.plate.model.tipping_tilt();
         self.stretch = Some((last.tilt, last.press_direction, more));
-        Ok(())
+        Ok(Phase::Push(Executor::new(
+            self.ctx.robot.clone(),
+            vec![Step::Push {
+                pusher: self.pusher,
+                holder: self.holder,
+                push,
+                rope,
+                limits: PushLimits {
+                    push_n: self.settings.push_force_max,
+                    hand_n: self.hand_max,
+                    window_s: FORCE_WINDOW_S,
+                },
+            }],
+            self.hand_max,
+        )))
     }
 
-    /// One poll of the push: forces watched, both motions followed.
-    fn poll_push(&mut self) -> Result<bool, String> {
-        let ctx = self.ctx.clone();
-        let mut be = lock(&ctx);
-        let rec = self.record.as_mut().ok_or("push not started")?;
-        let push_f = be
-            .wrench(self.pusher)
-            .map_err(|e| e.to_string())?
-            .force
-            .norm();
-        let hand_f = be
-            .wrench(self.holder)
-            .map_err(|e| e.to_string())?
-            .force
-            .norm();
-        let now = be.now_s();
-        self.recent.push_back((now, push_f, hand_f));
-        while self
-            .recent
-            .front()
-            .is_some_and(|r| r.0 < now - FORCE_WINDOW_S)
-        {
-            self.recent.pop_front();
-        }
-        let n = self.recent.len() as f64;
-        let push_f = self.recent.iter().map(|r| r.1).sum::<f64>() / n;
-        let hand_f = self.recent.iter().map(|r| r.2).sum::<f64>() / n;
-        rec.measured_max_push_force_n = rec.measured_max_push_force_n.max(push_f);
-        rec.measured_max_hand_force_n = rec.measured_max_hand_force_n.max(hand_f);
-        let limit = self.settings.push_force_max;
-        let stop = |be: &mut dyn Backend| {
-            let _ = be.halt(ArmId::Left);
-            let _ = be.halt(ArmId::Right);
-        };
-        if push_f > limit {
-            stop(&mut *be);
-            return Err(format!(
-                "push force limit: the {} fingertip pressed {push_f:.1} N, above the {limit:.1} N limit",
-                self.pusher
-            ));
-        }
-        if hand_f > self.hand_max {
-            stop(&mut *be);
-            return Err(format!(
-                "hand force limit: the {} hand bore {hand_f:.1} N while pushing, above the {:.1} N limit",
-                self.holder, self.hand_max
-            ));
-        }
-        if !be
-            .gripper_state(self.holder)
-            .map_err(|e| e.to_string())?
-            .object_detected
-        {
-            stop(&mut *be);
-            return Err(format!(
-                "the rope slipped out of the {} gripper during the push",
-                self.holder
-            ));
-        }
-        let mut done = true;
-        for arm in [self.pusher, self.holder] {
-            match be.motion_state(arm).map_err(|e| e.to_string())? {
-                MotionState::Running { .. } | MotionState::Idle => done = false,
-                MotionState::Succeeded => {}
-                MotionState::Halted => {
-                    return Err(format!("the {arm} arm was halted during the push"));
-                }
-                MotionState::Failed { reason } => {
-                    stop(&mut *be);
-                    return Err(format!("the {arm} arm's push motion failed: {reason}"));
+    /// What the push's executor measured, into the record (after it finished or failed).
+    fn measured_push(&mut self, push: &PushMeasure) {
+        if let Some(rec) = self.record.as_mut() {
+            rec.measured_max_push_force_n = rec.measured_max_push_force_n.max(push.max_push_n);
+            rec.measured_max_hand_force_n = rec.measured_max_hand_force_n.max(push.max_hand_n);
+            if push.end_s > 0.0 {
+                rec.end_s = push.end_s;
+                if let Some(seg) = rec.segments.last_mut() {
+                    seg.end_s = rec.end_s;
                 }
             }
         }
-        if done {
-            rec.end_s = be.now_s();
-            if let Some(seg) = rec.segments.last_mut() {
-                seg.end_s = rec.end_s;
-            }
-        }
-        Ok(done)
     }
 
     fn retreat(&mut self) -> Result<Phase, String> {
@@ -658,34 +589,26 @@ impl Run {
     fn poll(&mut self) -> Result<bool, String> {
         loop {
             let ctx = self.ctx.clone();
-            match &mut self.phase {
-                Phase::Prepare(exec) | Phase::Approach(exec) | Phase::Retreat(exec) => {
-                    let progress = {
-                        let mut be = lock(&ctx);
-                        exec.poll(&mut *be).map_err(|e| e.to_string())?
-                    };
-                    if progress == Progress::Running {
-                        return Ok(false);
-                    }
-                    match self.phase {
-                        Phase::Prepare(_) => self.phase = self.plan_next()?,
-                        Phase::Approach(_) => {
-                            self.start_push()?;
-                            self.phase = Phase::Push;
-                        }
-                        Phase::Retreat(_) => match self.next_stretch()? {
-                            Some(phase) => self.phase = phase,
-                            None => return Ok(true),
-                        },
-                        Phase::Push => unreachable!("matched above"),
-                    }
-                }
-                Phase::Push => {
-                    if !self.poll_push()? {
-                        return Ok(false);
-                    }
-                    self.phase = self.retreat()?;
-                }
+            let (Phase::Prepare(exec)
+            | Phase::Approach(exec)
+            | Phase::Push(exec)
+            | Phase::Retreat(exec)) = &mut self.phase;
+            let progress = exec.poll(&mut *lock(&ctx));
+            if let Phase::Push(exec) = &self.phase {
+                let measured = exec.push.clone();
+                self.measured_push(&measured);
+            }
+            if progress.map_err(|e| e.to_string())? == Progress::Running {
+                return Ok(false);
+            }
+            match self.phase {
+                Phase::Prepare(_) => self.phase = self.plan_next()?,
+                Phase::Approach(_) => self.phase = self.push_phase()?,
+                Phase::Push(_) => self.phase = self.retreat()?,
+                Phase::Retreat(_) => match self.next_stretch()? {
+                    Some(phase) => self.phase = phase,
+                    None => return Ok(true),
+                },
             }
         }
     }
@@ -711,7 +634,6 @@ impl Run {
         self.start_tilt = tilt;
         self.need = None;
         self.hand_overs = 0;
-        self.recent.clear();
         self.stretch = None;
         self.plan_next().map(Some)
     }
@@ -748,11 +670,12 @@ impl StatefulAction for TumblePush {
         if let Err(e) = settings.validate() {
             return Err(NodeError::new(format!("TumblePush settings: {e}")));
         }
+        let idle = Executor::new(ctx.robot.clone(), Vec::new(), 0.0);
         let mut run = Run {
             ctx,
             pusher,
             holder: pusher.other(),
-            phase: Phase::Push,
+            phase: Phase::Retreat(idle),
             settings,
             hand_max: t.get_input("hand_force_max_n")?,
             start_tilt: tilt_deg.to_radians(),
@@ -762,7 +685,6 @@ impl StatefulAction for TumblePush {
             record: None,
             stretch: None,
             seed,
-            recent: Default::default(),
         };
         match run.plan_next() {
             Ok(phase) => run.phase = phase,

@@ -59,6 +59,16 @@ pub enum SkillError {
         limit_n: f64,
         during: &'static str,
     },
+    /// The fingertip pressed harder than the limit (a windowed mean).
+    #[error(
+        "push force limit: the {arm} fingertip pressed {force_n:.1} N, above the {limit_n:.1} N \
+         limit"
+    )]
+    PushForceLimit {
+        arm: ArmId,
+        force_n: f64,
+        limit_n: f64,
+    },
     /// A motion did not complete.
     #[error("the {arm} arm's {what} did not complete: {reason}")]
     MotionFailed {

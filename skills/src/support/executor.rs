@@ -1,7 +1,8 @@
 //! Carrying out a planned action through the back end, one tick at a time: gripper commands,
-//! timed joint trajectories, settling, and the hand-over's guards — with every holding hand's
-//! force watched against the limit. Nothing here blocks: [`Executor::poll`] starts what is due,
-//! checks what runs, and returns.
+//! timed joint trajectories, the tumbling push (both arms on one clock), settling, and the
+//! hand-over's guards — with every holding hand's force watched against the limit. Nothing here
+//! blocks: [`Executor::poll`] starts what is due, checks what runs, and returns. Every skill
+//! that moves an arm or a gripper goes through it.
 //!
 //! The invariant of the task (the loaded rope is never unheld) is enforced here, at the moment a gripper opens, from measured
 //! states: an arm that holds the rope opens only if the other arm holds it too (its gripper
@@ -38,6 +39,40 @@ pub enum Step {
         trajectory: JointTrajectory,
         pull: bool,
     },
+    /// The tumbling push: the pusher's fingertip and the holder's rope hand along their
+    /// trajectories on one clock, the holder keeping the rope. The fingertip's and the rope
+    /// hand's forces are watched as means over [`PushLimits::window_s`] (as a wrist F/T sensor's
+    /// filter: one contact impulse of a rigid fingertip is not a sustained force) instead of the
+    /// instantaneous hand-force check.
+    Push {
+        pusher: ArmId,
+        holder: ArmId,
+        push: JointTrajectory,
+        rope: JointTrajectory,
+        limits: PushLimits,
+    },
+}
+
+/// The force limits of a [`Step::Push`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PushLimits {
+    /// Largest mean fingertip force (N).
+    pub push_n: f64,
+    /// Largest mean force on the rope hand (N).
+    pub hand_n: f64,
+    /// The window the means are taken over (s).
+    pub window_s: f64,
+}
+
+/// What a push did, measured: the largest windowed means (N) and when it ran (back-end clock, s).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PushMeasure {
+    pub max_push_n: f64,
+    pub max_hand_n: f64,
+    pub start_s: f64,
+    pub end_s: f64,
+    /// Recent (time, fingertip, rope hand) force readings inside the window.
+    recent: std::collections::VecDeque<(f64, f64, f64)>,
 }
 
 impl Step {
@@ -45,7 +80,16 @@ impl Step {
         match self {
             Step::Open(a) | Step::Close(a) | Step::VerifyHold(a, _) => Some(*a),
             Step::Release { arm, .. } | Step::Move { arm, .. } => Some(*arm),
+            Step::Push { pusher, .. } => Some(*pusher),
             Step::Settle(_) => None,
+        }
+    }
+
+    /// Every arm the step moves.
+    fn arms(&self) -> Vec<ArmId> {
+        match self {
+            Step::Push { pusher, holder, .. } => vec![*pusher, *holder],
+            other => other.arm().into_iter().collect(),
         }
     }
 }
@@ -73,6 +117,7 @@ pub struct Executor {
     /// Largest hand force of each arm while it held the rope (N).
     pub max_force_n: [f64; 2],
     pub pull: PullMeasure,
+    pub push: PushMeasure,
     robot: std::sync::Arc<Robot>,
 }
 
@@ -92,6 +137,7 @@ impl Executor {
             force_limit_n,
             max_force_n: [0.0; 2],
             pull: PullMeasure::default(),
+            push: PushMeasure::default(),
             robot,
         }
     }
@@ -123,7 +169,7 @@ impl Executor {
 
     /// Stop every arm this action moves; grippers keep their state.
     pub fn halt(&mut self, be: &mut dyn Backend) {
-        let mut arms: Vec<ArmId> = self.steps.iter().filter_map(Step::arm).collect();
+        let mut arms: Vec<ArmId> = self.steps.iter().flat_map(Step::arms).collect();
         arms.dedup();
         for arm in ArmId::BOTH {
             if arms.contains(&arm) {
@@ -135,6 +181,9 @@ impl Executor {
     }
 
     fn watch_forces(&mut self, be: &mut dyn Backend) -> Result<(), SkillError> {
+        if let Some((Step::Push { .. }, _)) = &self.current {
+            return self.watch_push(be);
+        }
         for arm in ArmId::BOTH {
             if !be.gripper_state(arm)?.object_detected {
                 continue;
@@ -169,6 +218,95 @@ impl Executor {
         Ok(())
     }
 
+    /// The push's forces: windowed means of the fingertip's and the rope hand's wrist forces
+    /// against their limits, and the rope still in the holder's hand.
+    fn watch_push(&mut self, be: &mut dyn Backend) -> Result<(), SkillError> {
+        let Some((
+            Step::Push {
+                pusher,
+                holder,
+                limits,
+                ..
+            },
+            _,
+        )) = &self.current
+        else {
+            return Ok(());
+        };
+        let (pusher, holder, limits) = (*pusher, *holder, *limits);
+        let push_f = be.wrench(pusher)?.force.norm();
+        let hand_f = be.wrench(holder)?.force.norm();
+        let now = be.now_s();
+        let m = &mut self.push;
+        m.recent.push_back((now, push_f, hand_f));
+        while m
+            .recent
+            .front()
+            .is_some_and(|r| r.0 < now - limits.window_s)
+        {
+            m.recent.pop_front();
+        }
+        let n = m.recent.len() as f64;
+        let push_f = m.recent.iter().map(|r| r.1).sum::<f64>() / n;
+        let hand_f = m.recent.iter().map(|r| r.2).sum::<f64>() / n;
+        m.max_push_n = m.max_push_n.max(push_f);
+        m.max_hand_n = m.max_hand_n.max(hand_f);
+        if push_f > limits.push_n {
+            self.halt(be);
+            return Err(SkillError::PushForceLimit {
+                arm: pusher,
+                force_n: push_f,
+                limit_n: limits.push_n,
+            });
+        }
+        if hand_f > limits.hand_n {
+            self.halt(be);
+            return Err(SkillError::ForceLimit {
+                arm: holder,
+                force_n: hand_f,
+                limit_n: limits.hand_n,
+                during: "while pushing",
+            });
+        }
+        if !be.gripper_state(holder)?.object_detected {
+            self.halt(be);
+            return Err(SkillError::LostRope {
+                arm: holder,
+                during: "during the push",
+            });
+        }
+        Ok(())
+    }
+
+    /// Start `trajectory` on `arm` from where the arm is: its first waypoint must be within
+    /// [`START_TOLERANCE`] of the measured joints, and is replaced by them.
+    fn execute_from_here(
+        be: &mut dyn Backend,
+        arm: ArmId,
+        what: &'static str,
+        trajectory: &JointTrajectory,
+    ) -> Result<(), SkillError> {
+        let q = be.joint_state(arm)?.q;
+        let mut traj = trajectory.clone();
+        let first = traj
+            .points
+            .first_mut()
+            .ok_or_else(|| SkillError::Input(format!("the {what} has no waypoints")))?;
+        if !close_to(&first.q, &q) {
+            return Err(SkillError::MotionFailed {
+                arm,
+                what,
+                reason: format!(
+                    "the arm is not where the plan starts (joints {q:.3?}, plan {:.3?})",
+                    first.q
+                ),
+            });
+        }
+        first.q = q;
+        be.execute(arm, traj)?;
+        Ok(())
+    }
+
     fn tcp(&self, be: &mut dyn Backend, arm: ArmId) -> Result<Point3<f64>, SkillError> {
         let q = be.joint_state(arm)?.q;
         Ok(Point3::from(
@@ -199,28 +337,31 @@ impl Executor {
                 pull,
                 what,
             } => {
-                let q = be.joint_state(*arm)?.q;
-                let mut traj = trajectory.clone();
-                let first = traj
-                    .points
-                    .first_mut()
-                    .ok_or_else(|| SkillError::Input(format!("the {what} has no waypoints")))?;
-                if !close_to(&first.q, &q) {
-                    return Err(SkillError::MotionFailed {
-                        arm: *arm,
-                        what,
-                        reason: format!(
-                            "the arm is not where the plan starts (joints {q:.3?}, plan {:.3?})",
-                            first.q
-                        ),
-                    });
-                }
-                first.q = q;
                 if *pull {
-                    self.pull.from = Some(self.tcp(be, *arm)?);
-                    self.pull.start_s = be.now_s();
+                    // Checked here first so a refused start measures nothing.
+                    let q = be.joint_state(*arm)?.q;
+                    if trajectory
+                        .points
+                        .first()
+                        .is_some_and(|p| close_to(&p.q, &q))
+                    {
+                        self.pull.from = Some(self.tcp(be, *arm)?);
+                        self.pull.start_s = be.now_s();
+                    }
                 }
-                be.execute(*arm, traj)?;
+                Self::execute_from_here(be, *arm, what, trajectory)?;
+            }
+            Step::Push {
+                pusher,
+                holder,
+                push,
+                rope,
+                ..
+            } => {
+                Self::execute_from_here(be, *pusher, "push", push)?;
+                Self::execute_from_here(be, *holder, "rope profile of the push", rope)?;
+                self.push.start_s = be.now_s();
+                self.push.recent.clear();
             }
         }
         Ok(())
@@ -306,6 +447,30 @@ impl Executor {
                     });
                 }
             },
+            Step::Push { pusher, holder, .. } => {
+                let mut done = true;
+                for (arm, what) in [(*pusher, "push"), (*holder, "rope profile of the push")] {
+                    match be.motion_state(arm)? {
+                        MotionState::Running { .. } | MotionState::Idle => done = false,
+                        MotionState::Succeeded => {}
+                        MotionState::Halted => {
+                            return Err(SkillError::MotionFailed {
+                                arm,
+                                what,
+                                reason: "halted".into(),
+                            });
+                        }
+                        MotionState::Failed { reason } => {
+                            self.halt(be);
+                            return Err(SkillError::MotionFailed { arm, what, reason });
+                        }
+                    }
+                }
+                if done {
+                    self.push.end_s = be.now_s();
+                }
+                done
+            }
         })
     }
 }
