@@ -9,9 +9,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use hoist::run::Session;
 use hoist_robot::ArmId;
-use hoist_skills::lifting::{ActionInput, ActionSettings, LiftMemory, Mode, Weights, plan_action};
+use hoist_skills::lifting::{ActionInput, ActionSettings, LiftMemory, Mode, plan_action};
 use hoist_skills::lifting::{ScoreRequest, score_pairs};
 use hoist_skills::perception::{RopeFitParams, fit_rope};
+use hoist_skills::support::Weights;
 use hoist_skills::support::measure;
 
 fn pulling_action(c: &mut Criterion) {

@@ -290,9 +290,10 @@ fn table_ii_trends_hold_over_the_three_plates() {
 
 /// The best `n` goals of `arm` (ω = [0,0,1]) at the start of the acrylic lift, with `overrides`.
 fn best_goals(arm: ArmId, overrides: &[String], n: usize) -> Vec<nalgebra::Point3<f64>> {
-    use hoist_skills::lifting::{LiftMemory, Weights};
+    use hoist_skills::lifting::LiftMemory;
     use hoist_skills::lifting::{ScoreRequest, score_pairs};
     use hoist_skills::perception::{RopeFitParams, fit_rope};
+    use hoist_skills::support::Weights;
     use hoist_skills::support::measure;
     let scenario = hoist::scenario::load(&shipped("acrylic"), overrides).expect("scenario");
     let session = hoist::run::Session::sim(&scenario, Default::default()).expect("simulator");

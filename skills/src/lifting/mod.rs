@@ -15,7 +15,6 @@ pub use prediction::{TiltModel, TiltPrediction, geometric_tilt};
 pub use quality::{f_grasps, f_length, f_load, rope_length};
 pub use score_request::{ScoreRequest, score_pairs};
 pub use scoring::{Exclusions, Held, ScoreSettings, initial_grasp, score_goals};
-pub use weights::Weights;
 
 mod action;
 mod goal_region;
@@ -27,4 +26,3 @@ mod quality;
 pub mod running;
 mod score_request;
 mod scoring;
-mod weights;

@@ -2,8 +2,8 @@
 
 use nalgebra::Point3;
 
-use super::weights::Weights;
 use crate::records::Quality;
+use crate::support::Weights;
 
 impl Quality {
     pub fn new(length: f64, load: f64, grasps: f64, w: &Weights) -> Quality {

@@ -1,5 +1,6 @@
 //! What SwitchArm, Pull and Regrip share as behaviour-tree nodes: reading their common ports,
-//! planning on start, polling the executor while RUNNING, halting, and remembering failures.
+//! planning on start, and remembering failures. Polling and halting are
+//! [`crate::support::moving`]'s.
 
 use std::sync::Arc;
 
@@ -11,9 +12,7 @@ use super::init_goal::InitGoalPairs;
 use super::memory::LiftMemory;
 use super::prediction::TiltPrediction;
 use crate::support::SkillContext;
-use crate::support::{
-    Executor, Progress, Seeds, SkillError, arm_input, measure, skill_context, with_backend,
-};
+use crate::support::{ArmPort, Executor, Seeds, SkillError, lock_backend, measure};
 
 /// The ports every action node has besides its arm.
 pub fn common_ports() -> Vec<PortDef> {
@@ -76,7 +75,6 @@ pub struct Running {
     pub arm: ArmId,
     pub inputs: Inputs,
     pub plan: ActionPlan,
-    pub exec: Executor,
     /// Back-end clock at the start (s).
     pub started_s: f64,
 }
@@ -89,7 +87,7 @@ pub fn start(
     mode: Mode,
     mut inputs: Inputs,
     seeds: &mut Seeds,
-) -> Result<Running, Box<(SkillError, Option<LiftMemory>)>> {
+) -> Result<(Running, Executor), Box<(SkillError, Option<LiftMemory>)>> {
     let m = match measure(&ctx) {
         Ok(m) => m,
         Err(e) => return Err(Box::new((e.into(), None))),
@@ -121,14 +119,16 @@ pub fn start(
                 plan.motion_s * 1e3
             );
             let exec = Executor::new(ctx.robot.clone(), plan.steps.clone(), inputs.force_limit_n);
-            Ok(Running {
-                started_s: m.now_s,
-                ctx,
-                arm,
-                inputs,
-                plan,
+            Ok((
+                Running {
+                    started_s: m.now_s,
+                    ctx,
+                    arm,
+                    inputs,
+                    plan,
+                },
                 exec,
-            })
+            ))
         }
         Err(e) => {
             let memory = inputs.memory.take().map(|mut mem| {
@@ -143,21 +143,6 @@ pub fn start(
 }
 
 impl Running {
-    /// Poll the executor.
-    pub fn poll(&mut self) -> Result<Progress, SkillError> {
-        let exec = &mut self.exec;
-        with_backend(&self.ctx, |be| exec.poll(be))
-    }
-
-    /// Stop the arms of this action (grippers keep what they hold).
-    pub fn halt(&mut self) {
-        let exec = &mut self.exec;
-        let _ = with_backend(&self.ctx, |be| {
-            exec.halt(be);
-            Ok(())
-        });
-    }
-
     /// The memory after a failure of this action: a grasp point where the gripper missed the
     /// rope is invalidated.
     pub fn memory_after_failure(&mut self, e: &SkillError) -> Option<LiftMemory> {
@@ -177,7 +162,7 @@ impl Running {
 
     /// Back-end clock now (s).
     pub fn now_s(&self) -> f64 {
-        crate::support::lock_backend(&self.ctx).now_s()
+        lock_backend(&self.ctx).now_s()
     }
 }
 
@@ -191,19 +176,21 @@ pub fn write_memory(t: &mut TickCtx<'_>, memory: Option<LiftMemory>) -> Result<(
     Ok(())
 }
 
-/// The start Pull, Regrip and SwitchArm share: the skill context, the arm named by the port
-/// `arm_port`, the common inputs, then the action's plan. `Err(result)` is what the node
-/// returns when it cannot start: the planner's failure (the memory it updated written back,
-/// the reason as FAILURE) or a port or context error.
+/// The start Pull, Regrip and SwitchArm share: the arm named by the port `arm_port`, the common
+/// inputs, then the action's plan. `Err(result)` is what the node returns when it cannot start:
+/// the planner's failure (the memory it updated written back, the reason as FAILURE) or a port
+/// error.
 pub fn start_node(
     t: &mut TickCtx<'_>,
-    seeds: &mut Option<Seeds>,
+    ctx: Arc<SkillContext>,
+    seeds: &mut Seeds,
     arm_port: &str,
     mode: Mode,
-) -> Result<Running, TickResult> {
-    let ctx = skill_context(t).map_err(Err)?;
-    let seeds = seeds.get_or_insert_with(|| Seeds::new(&ctx, t.path()));
-    let arm = arm_input(t, arm_port).map_err(Err)?;
+) -> Result<(Running, Executor), TickResult> {
+    let arm = t
+        .get_input::<ArmPort>(arm_port)
+        .map_err(|e| Err(e.into()))?
+        .0;
     let inputs = Inputs::read(t, &ctx).map_err(Err)?;
     start(ctx, arm, mode, inputs, seeds).map_err(|failed| {
         let (e, memory) = *failed;

@@ -5,11 +5,11 @@
 use hoist_robot::{ArmId, RopeModel};
 
 use super::{
-    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, ScoreSettings, Weights, initial_grasp,
+    Exclusions, GoalRegion, Held, InitGoalPairs, LiftMemory, ScoreSettings, initial_grasp,
     score_goals,
 };
 use crate::records::PlanningTimes;
-use crate::support::{Measured, SkillContext, SkillError, scene};
+use crate::support::{Measured, SkillContext, SkillError, Weights, scene};
 
 /// How close to an invalidated grasp point an element counts as invalidated (m).
 const INVALID_RADIUS_M: f64 = 0.03;

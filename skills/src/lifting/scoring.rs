@@ -22,9 +22,9 @@ use super::init_goal::{
     goal_element,
 };
 use super::quality::{f_grasps, f_length, f_load, rope_length};
-use super::weights::Weights;
 use crate::records::Quality;
 use crate::support::SkillError;
+use crate::support::Weights;
 
 /// Farthest a UR3e's grasp centre gets from its shoulder (m): the links' lengths added up
 /// (a2 + a3 + d4 + d5 + d6 + the 140 mm TCP), so nothing reachable is passed over.

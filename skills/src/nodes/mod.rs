@@ -75,13 +75,13 @@ pub static SKILLS: &[Skill] = &[
     Skill {
         id: "MoveJoints",
         ports: move_joints::ports,
-        add: move_joints::add,
+        add: stateful::<MoveJoints>,
         doc: "move an arm to joint angles along a collision-free RRT-Connect path; halt stops the arm",
     },
     Skill {
         id: "MoveHome",
         ports: move_home::ports,
-        add: move_home::add,
+        add: stateful::<MoveHome>,
         doc: "move an arm to its home configuration along a collision-free path; halt stops the arm",
     },
     Skill {
@@ -123,32 +123,32 @@ pub static SKILLS: &[Skill] = &[
     },
     Skill {
         id: "SwitchArm",
-        ports: SwitchArm::ports,
+        ports: switch_arm::ports,
         add: stateful::<SwitchArm>,
         doc: "Hands the rope over to an arm at its initial pulling pose: the holder keeps the load until that arm has closed on the rope, then lets go and retreats.",
     },
     Skill {
         id: "Pull",
-        ports: Pull::ports,
+        ports: pull::ports,
         add: stateful::<Pull>,
         doc: "Pulls the rope with an arm along a straight line to the best init-goal pair that plans (approach and hand-over first if needed; Yes²: moves the other arm away from the lifted plate); measures distance and hand force.",
     },
     Skill {
         id: "Regrip",
-        ports: Regrip::ports,
+        ports: regrip::ports,
         add: stateful::<Regrip>,
         doc: "When no init-goal pair works: the arm takes hold of the rope at its initial pulling pose without pulling, the other arm keeping it too (never opens the only hand holding the loaded rope).",
     },
     // ----- tumbling and lowering (paper §V)
     Skill {
         id: "TumblePush",
-        ports: TumblePush::ports,
+        ports: tumble_push::ports,
         add: stateful::<TumblePush>,
         doc: "Plans the optimal sliding push from the measured tilt (clarabel force problems, dynamic programming under the speed and direction constraints, lazy IK) and pushes the plate over with one arm while the other holds the rope in s_i and loosens it in s_i', taking rope in or paying it out.",
     },
     Skill {
         id: "ReturnRope",
-        ports: ReturnRope::ports,
+        ports: return_rope::ports,
         add: stateful::<ReturnRope>,
         doc: "Lowers the tumbled plate: both arms, hand over hand, move the rope along straight lines toward the guide sheave until the camera sees it flat on the table.",
     },

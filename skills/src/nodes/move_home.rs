@@ -1,12 +1,12 @@
 //! MoveHome.
 
-use hoist_engine::{
-    DuplicateNode, NodeManifest, PortDef, Registry, StatefulAction, TickCtx, TickResult,
-};
+use hoist_engine::{NodeError, PortDef, TickCtx};
+use hoist_robot::{ArmId, Joints};
 
 use super::move_joints::motion_ports;
-use crate::support::ArmPort;
-use crate::support::arm_motion::ArmMotion;
+use crate::support::SkillContext;
+use crate::support::joint_motion::{JointGoal, JointMotion};
+use crate::support::moving::Moving;
 
 /// Moves one arm to its home configuration from the layout (folded, clear of the table, the
 /// frame, the other arm and the rope), exactly as [`MoveJoints`](super::MoveJoints) would.
@@ -19,42 +19,19 @@ use crate::support::arm_motion::ArmMotion;
 /// ```xml
 /// <MoveHome arm="right"/>
 /// ```
-pub struct MoveHome {
-    motion: ArmMotion,
-}
+pub type MoveHome = Moving<JointMotion<Home>>;
 
-impl StatefulAction for MoveHome {
-    fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> TickResult {
-        let arm = ctx.get_input::<ArmPort>("arm")?.0;
-        self.motion.arm = arm;
-        let home = self.motion.context(ctx)?.robot.layout().home[arm.index()];
-        let speed: f64 = ctx.get_input("speed_scale")?;
-        let tilt: Option<f64> = ctx.get_input_opt("plate_tilt_deg")?;
-        self.motion.start(ctx, home, speed, tilt)
-    }
+/// MoveHome's goal: the layout's home of the arm.
+pub struct Home;
 
-    fn on_running(&mut self, ctx: &mut TickCtx<'_>) -> TickResult {
-        self.motion.poll(ctx)
-    }
-
-    fn on_halted(&mut self, _ctx: &mut TickCtx<'_>) {
-        self.motion.halt();
+impl JointGoal for Home {
+    const ID: &'static str = "MoveHome";
+    fn goal(_t: &TickCtx<'_>, ctx: &SkillContext, arm: ArmId) -> Result<Joints, NodeError> {
+        Ok(ctx.robot.layout().home[arm.index()])
     }
 }
 
 /// MoveHome's ports: MoveJoints' without a goal.
 pub fn ports() -> Vec<PortDef> {
     motion_ports()
-}
-
-pub(super) fn add<'r>(
-    registry: &'r mut Registry,
-    id: &str,
-    ports: Vec<PortDef>,
-) -> Result<&'r mut NodeManifest, DuplicateNode> {
-    registry.register_stateful(id, ports, |b| {
-        Ok(MoveHome {
-            motion: ArmMotion::new(b.path()),
-        })
-    })
 }

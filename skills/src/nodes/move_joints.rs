@@ -1,11 +1,11 @@
 //! MoveJoints.
 
-use hoist_engine::{
-    DuplicateNode, NodeManifest, PortDef, Registry, StatefulAction, TickCtx, TickResult,
-};
+use hoist_engine::{NodeError, PortDef, TickCtx};
+use hoist_robot::{ArmId, Joints};
 
-use crate::support::arm_motion::ArmMotion;
-use crate::support::{ArmPort, JointsDeg};
+use crate::support::joint_motion::{JointGoal, JointMotion};
+use crate::support::moving::Moving;
+use crate::support::{ArmPort, JointsDeg, SkillContext};
 
 /// Moves one arm to a joint configuration: a collision-free path by RRT-Connect in the planning
 /// scene (the other arm where it is, both grippers' openings, table, frame, known obstacles,
@@ -25,30 +25,20 @@ use crate::support::{ArmPort, JointsDeg};
 /// ```xml
 /// <MoveJoints arm="left" goal_deg="154;-39;100;6;-50;124" speed_scale="0.25"/>
 /// ```
-pub struct MoveJoints {
-    motion: ArmMotion,
-}
+pub type MoveJoints = Moving<JointMotion<ToJoints>>;
 
-impl StatefulAction for MoveJoints {
-    fn on_start(&mut self, ctx: &mut TickCtx<'_>) -> TickResult {
-        self.motion.arm = ctx.get_input::<ArmPort>("arm")?.0;
-        let goal = ctx.get_input::<JointsDeg>("goal_deg")?.radians();
-        let speed: f64 = ctx.get_input("speed_scale")?;
-        let tilt: Option<f64> = ctx.get_input_opt("plate_tilt_deg")?;
-        self.motion.start(ctx, goal, speed, tilt)
-    }
+/// MoveJoints' goal: the `goal_deg` port.
+pub struct ToJoints;
 
-    fn on_running(&mut self, ctx: &mut TickCtx<'_>) -> TickResult {
-        self.motion.poll(ctx)
-    }
-
-    fn on_halted(&mut self, _ctx: &mut TickCtx<'_>) {
-        self.motion.halt();
+impl JointGoal for ToJoints {
+    const ID: &'static str = "MoveJoints";
+    fn goal(t: &TickCtx<'_>, _ctx: &SkillContext, _arm: ArmId) -> Result<Joints, NodeError> {
+        Ok(t.get_input::<JointsDeg>("goal_deg")?.radians())
     }
 }
 
 /// The ports MoveJoints and MoveHome share.
-pub(crate) fn motion_ports() -> Vec<PortDef> {
+pub(super) fn motion_ports() -> Vec<PortDef> {
     vec![
         PortDef::input::<ArmPort>("arm").doc("the arm to move: left or right"),
         PortDef::input::<f64>("speed_scale")
@@ -69,16 +59,4 @@ pub fn ports() -> Vec<PortDef> {
             .doc("goal joint angles in degrees, base to wrist 3: 0;-90;90;-90;-90;0"),
     );
     ports
-}
-
-pub(super) fn add<'r>(
-    registry: &'r mut Registry,
-    id: &str,
-    ports: Vec<PortDef>,
-) -> Result<&'r mut NodeManifest, DuplicateNode> {
-    registry.register_stateful(id, ports, |b| {
-        Ok(MoveJoints {
-            motion: ArmMotion::new(b.path()),
-        })
-    })
 }

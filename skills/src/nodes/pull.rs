@@ -1,13 +1,13 @@
 //! Pull — one pulling action of an arm (paper §IV-C/D).
 
-use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
+use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
 use nalgebra::Point3;
 
 use crate::lifting::running::{Running, common_ports, start_node, write_memory};
 use crate::lifting::{Mode, PullStep};
 use crate::records::{PullKind, PullRecord};
-use crate::support::Progress;
-use crate::support::{Seeds, fail};
+use crate::support::moving::{Moving, MovingSkill};
+use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_log};
 
 /// Pull: pulls the rope with `arm` from the initial pulling pose to the goal of the first of
 /// `pairs` that plans, the pull shortened by `prediction` so the plate does not pass the
@@ -28,30 +28,28 @@ use crate::support::{Seeds, fail};
 ///   `hand_force_max_n` (the arm stops and keeps holding the rope).
 /// - Halt: stops the arms; grippers keep what they hold.
 ///
-/// Ports: `arm` (in: left | right); `pairs` (in, `hoist::InitGoalPairs`); `prediction` (in,
+/// Ports: `arm` (in, `hoist::Arm`: left | right, checked when the tree loads); `pairs` (in, `hoist::InitGoalPairs`); `prediction` (in,
 /// optional); `memory` (inout, optional); `hand_force_max_n` (in, default 30);
 /// `pull_speed_mm_s` (in, default 100); `check_hand_over` (in, default true).
 ///
 /// ```xml
 /// <Pull arm="{arm}" pairs="{pairs}" prediction="{prediction}" memory="{memory}" hand_force_max_n="30"/>
 /// ```
-#[derive(Default)]
-pub struct Pull {
-    seeds: Option<Seeds>,
-    running: Option<Running>,
+pub type Pull = Moving<PullAction>;
+
+/// Pull's ports: the arm, then what every lifting action reads.
+pub fn ports() -> Vec<PortDef> {
+    let mut p = vec![PortDef::input::<ArmPort>("arm").doc("the arm that pulls: left or right")];
+    p.extend(common_ports());
+    p
 }
 
-impl Pull {
-    pub fn ports() -> Vec<PortDef> {
-        let mut p = vec![PortDef::input::<String>("arm").doc("the arm that pulls: left or right")];
-        p.extend(common_ports());
-        p
-    }
-}
+/// A pull being carried out.
+pub struct PullAction(Running);
 
 /// The record of the pull `r` carried out (completely or not).
-fn record(r: &mut Running) -> Option<PullRecord> {
-    let pull = r.exec.pull;
+fn record(r: &mut Running, exec: &Executor) -> Option<PullRecord> {
+    let pull = exec.pull;
     let (from, to) = (pull.from?, pull.to?);
     let guide = r.inputs.pairs.guide;
     let distance = (to - guide).norm() - (from - guide).norm();
@@ -93,60 +91,64 @@ fn record(r: &mut Running) -> Option<PullRecord> {
     })
 }
 
-impl StatefulAction for Pull {
-    fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        match start_node(t, &mut self.seeds, "arm", Mode::Pull) {
-            Ok(r) => {
-                self.running = Some(r);
-                self.on_running(t)
-            }
-            Err(result) => result,
-        }
+/// Log the record of what was pulled (completely or not).
+fn log_record(r: &mut Running, exec: &Executor) {
+    if let Some(rec) = record(r, exec) {
+        tracing::info!(
+            arm = %rec.arm,
+            distance_mm = rec.distance_mm,
+            force_n = rec.force_n,
+            predicted_deg = ?rec.predicted_tilt_deg,
+            "pulled"
+        );
+        lock_log(&r.ctx).pulls.push(rec);
+    }
+}
+
+impl MovingSkill for PullAction {
+    const ID: &'static str = "Pull";
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: std::sync::Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        start_node(t, ctx, seeds, "arm", Mode::Pull).map(|(r, exec)| (PullAction(r), exec))
     }
 
-    fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new(
-                "Pull polled without an action",
-            ));
-        };
-        let outcome = r.poll();
-        if matches!(outcome, Ok(Progress::Running)) {
-            return Ok(NodeStatus::Running);
-        }
-        let mut r = self.running.take().expect("checked above");
-        if outcome.is_err() {
-            r.halt();
-        }
-        let rec = record(&mut r);
-        // `record` has added the pull (complete or not) to the memory.
-        let memory = match &outcome {
-            Err(e) => r.memory_after_failure(e),
-            Ok(_) => r.inputs.memory.take(),
-        };
-        if let Some(rec) = rec {
-            tracing::info!(
-                arm = %rec.arm,
-                distance_mm = rec.distance_mm,
-                force_n = rec.force_n,
-                predicted_deg = ?rec.predicted_tilt_deg,
-                "pulled"
-            );
-            crate::support::lock_log(&r.ctx).pulls.push(rec);
-        }
-        write_memory(t, memory)?;
-        match outcome {
-            Ok(_) => Ok(NodeStatus::Success),
-            Err(e) => Err(fail(e)),
-        }
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
     }
 
-    fn on_halted(&mut self, _t: &mut TickCtx<'_>) {
-        if let Some(mut r) = self.running.take() {
-            r.halt();
-            if let Some(rec) = record(&mut r) {
-                crate::support::lock_log(&r.ctx).pulls.push(rec);
-            }
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        let r = &mut self.0;
+        // `record` adds the pull to the memory.
+        log_record(r, &done);
+        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
+        Ok(None)
+    }
+
+    fn failed(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        exec: Option<&Executor>,
+        e: &SkillError,
+    ) -> Result<(), NodeError> {
+        let r = &mut self.0;
+        if let Some(exec) = exec {
+            log_record(r, exec);
+        }
+        write_memory(t, r.memory_after_failure(e))
+    }
+
+    fn halted(&mut self, exec: &Executor) {
+        let r = &mut self.0;
+        if let Some(rec) = record(r, exec) {
+            lock_log(&r.ctx).pulls.push(rec);
         }
     }
 }

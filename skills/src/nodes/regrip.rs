@@ -1,12 +1,12 @@
-//! Regrip — take hold of the rope at the initial pulling pose without pulling (paper §IV-D,)
+//! Regrip — take hold of the rope at the initial pulling pose without pulling (paper §IV-D).
 
-use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
+use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
 
 use crate::lifting::Mode;
 use crate::lifting::running::{Running, common_ports, start_node, write_memory};
 use crate::records::{PullKind, PullRecord};
-use crate::support::Progress;
-use crate::support::{Seeds, fail};
+use crate::support::moving::{Moving, MovingSkill};
+use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_log};
 
 /// Regrip: when no init-goal pair works, `arm` opens, moves to the initial pulling pose of
 /// `pairs` (RRT-Connect to a pre-grasp pose, then straight onto the rope) and closes; it does not
@@ -24,82 +24,74 @@ use crate::support::{Seeds, fail};
 ///   failed.
 /// - Halt: stops the arm; the gripper keeps what it holds.
 ///
-/// Ports: `arm` (in: left | right); `pairs`, `memory`, `hand_force_max_n` as Pull.
+/// Ports: `arm` (in, `hoist::Arm`: left | right, checked when the tree loads); `pairs`, `memory`, `hand_force_max_n` as Pull.
 ///
 /// ```xml
 /// <Regrip arm="{arm}" pairs="{pairs}" memory="{memory}"/>
 /// ```
-#[derive(Default)]
-pub struct Regrip {
-    seeds: Option<Seeds>,
-    running: Option<Running>,
+pub type Regrip = Moving<RegripAction>;
+
+/// Regrip's ports: the arm, then what every lifting action reads.
+pub fn ports() -> Vec<PortDef> {
+    let mut p = vec![PortDef::input::<ArmPort>("arm").doc("the arm that regrips: left or right")];
+    p.extend(common_ports());
+    p
 }
 
-impl Regrip {
-    pub fn ports() -> Vec<PortDef> {
-        let mut p =
-            vec![PortDef::input::<String>("arm").doc("the arm that regrips: left or right")];
-        p.extend(common_ports());
-        p
-    }
-}
+/// A regrip being carried out.
+pub struct RegripAction(Running);
 
-impl StatefulAction for Regrip {
-    fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        match start_node(t, &mut self.seeds, "arm", Mode::Regrip) {
-            Ok(r) => {
-                self.running = Some(r);
-                self.on_running(t)
-            }
-            Err(result) => result,
-        }
+impl MovingSkill for RegripAction {
+    const ID: &'static str = "Regrip";
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: std::sync::Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        start_node(t, ctx, seeds, "arm", Mode::Regrip).map(|(r, exec)| (RegripAction(r), exec))
     }
 
-    fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new(
-                "Regrip polled without an action",
-            ));
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
+    }
+
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        let r = &mut self.0;
+        let pairs = &r.inputs.pairs;
+        let c = pairs.init.center();
+        let mut planning = pairs.planning_s;
+        planning.motion += r.plan.motion_s;
+        let rec = PullRecord {
+            arm: r.arm,
+            kind: PullKind::Regrip,
+            distance_mm: 0.0,
+            force_n: done.max_force_n[r.arm.index()],
+            tilt_before_deg: pairs.tilt_deg,
+            tilt_after_deg: None,
+            predicted_tilt_deg: None,
+            goal_mm: [c.x * 1e3, c.y * 1e3, c.z * 1e3],
+            q: None,
+            planning_s: planning,
+            start_s: r.started_s,
+            end_s: r.now_s(),
+            moved_other_arm: false,
         };
-        match r.poll() {
-            Ok(Progress::Running) => Ok(NodeStatus::Running),
-            Ok(Progress::Done) => {
-                let mut r = self.running.take().expect("checked above");
-                let pairs = &r.inputs.pairs;
-                let c = pairs.init.center();
-                let mut planning = pairs.planning_s;
-                planning.motion += r.plan.motion_s;
-                let rec = PullRecord {
-                    arm: r.arm,
-                    kind: PullKind::Regrip,
-                    distance_mm: 0.0,
-                    force_n: r.exec.max_force_n[r.arm.index()],
-                    tilt_before_deg: pairs.tilt_deg,
-                    tilt_after_deg: None,
-                    predicted_tilt_deg: None,
-                    goal_mm: [c.x * 1e3, c.y * 1e3, c.z * 1e3],
-                    q: None,
-                    planning_s: planning,
-                    start_s: r.started_s,
-                    end_s: r.now_s(),
-                    moved_other_arm: false,
-                };
-                crate::support::lock_log(&r.ctx).pulls.push(rec);
-                write_memory(t, r.inputs.memory.take())?;
-                Ok(NodeStatus::Success)
-            }
-            Err(e) => {
-                let mut r = self.running.take().expect("checked above");
-                r.halt();
-                write_memory(t, r.memory_after_failure(&e))?;
-                Err(fail(e))
-            }
-        }
+        lock_log(&r.ctx).pulls.push(rec);
+        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
+        Ok(None)
     }
 
-    fn on_halted(&mut self, _t: &mut TickCtx<'_>) {
-        if let Some(mut r) = self.running.take() {
-            r.halt();
-        }
+    fn failed(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        _exec: Option<&Executor>,
+        e: &SkillError,
+    ) -> Result<(), NodeError> {
+        write_memory(t, self.0.memory_after_failure(e))
     }
 }

@@ -4,14 +4,14 @@
 
 use std::sync::Arc;
 
-use hoist_engine::{NodeError, NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
+use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
 use hoist_robot::ArmId;
 use nalgebra::{Point3, Vector3};
 
 use crate::records::{ReturnRecord, TumbleRecord};
 use crate::support::SkillContext;
-use crate::support::{Executor, Progress, UNLOADED_N, measure, scene};
-use crate::support::{Seeds, skill_context};
+use crate::support::moving::{Moving, MovingSkill};
+use crate::support::{Executor, Seeds, SkillError, UNLOADED_N, measure, scene};
 use crate::tumbling::rope_hands::{HandSettings, TakeOver, stroke, take_over, then_stroke};
 use crate::tumbling::tilt::measure_tilt;
 
@@ -30,15 +30,13 @@ const FLAT_TOLERANCE_DEG: f64 = 3.0;
 ///
 /// Ports: `tilt_deg` (in, the tilt after the push, a hint for the camera), `hand_force_max_n`
 /// (in), `stroke_speed_mm_s` (in), `max_strokes` (in), `final_tilt_deg` (out).
-#[derive(Default)]
-pub struct ReturnRope {
-    seeds: Option<Seeds>,
-    run: Option<Run>,
-}
+pub type ReturnRope = Moving<ReturnAction>;
+
+/// The return being carried out, one executor per round.
+pub struct ReturnAction(Run);
 
 struct Run {
     ctx: Arc<SkillContext>,
-    exec: Option<Executor>,
     hands: HandSettings,
     hand_max: f64,
     max_strokes: usize,
@@ -47,24 +45,23 @@ struct Run {
     seed: u64,
 }
 
-impl ReturnRope {
-    pub fn ports() -> Vec<PortDef> {
-        vec![
-            PortDef::input::<f64>("tilt_deg")
-                .default("100")
-                .doc("the plate's tilt after the push (deg): where the camera looks for it first"),
-            PortDef::input::<f64>("hand_force_max_n")
-                .default("30")
-                .doc("a hand force above this aborts the return (N)"),
-            PortDef::input::<f64>("stroke_speed_mm_s")
-                .default("60")
-                .doc("hand speed along the rope (mm/s)"),
-            PortDef::input::<i64>("max_strokes")
-                .default("30")
-                .doc("most strokes before giving up"),
-            PortDef::output::<f64>("final_tilt_deg").doc("the measured tilt at the end (deg)"),
-        ]
-    }
+/// ReturnRope's ports.
+pub fn ports() -> Vec<PortDef> {
+    vec![
+        PortDef::input::<f64>("tilt_deg")
+            .default("100")
+            .doc("the plate's tilt after the push (deg): where the camera looks for it first"),
+        PortDef::input::<f64>("hand_force_max_n")
+            .default("30")
+            .doc("a hand force above this aborts the return (N)"),
+        PortDef::input::<f64>("stroke_speed_mm_s")
+            .default("60")
+            .doc("hand speed along the rope (mm/s)"),
+        PortDef::input::<i64>("max_strokes")
+            .default("30")
+            .doc("most strokes before giving up"),
+        PortDef::output::<f64>("final_tilt_deg").doc("the measured tilt at the end (deg)"),
+    ]
 }
 
 impl Run {
@@ -165,30 +162,6 @@ impl Run {
         Ok(Some(Executor::new(ctx.robot.clone(), steps, self.hand_max)))
     }
 
-    fn poll(&mut self) -> Result<bool, String> {
-        loop {
-            if let Some(exec) = self.exec.as_mut() {
-                let progress = {
-                    let mut be = crate::support::lock_backend(&self.ctx);
-                    let p = exec.poll(&mut *be).map_err(|e| e.to_string());
-                    self.record.max_hand_force_n = self
-                        .record
-                        .max_hand_force_n
-                        .max(exec.max_force_n[0])
-                        .max(exec.max_force_n[1]);
-                    p?
-                };
-                if progress == Progress::Running {
-                    return Ok(false);
-                }
-            }
-            match self.next_round()? {
-                Some(exec) => self.exec = Some(exec),
-                None => return Ok(true),
-            }
-        }
-    }
-
     fn finish(&mut self) {
         self.record.end_s = crate::support::lock_backend(&self.ctx).now_s();
         let mut log = crate::support::lock_log(&self.ctx);
@@ -202,40 +175,44 @@ impl Run {
             }
         }
     }
-
-    fn halt(&mut self) {
-        let mut be = crate::support::lock_backend(&self.ctx);
-        if let Some(exec) = self.exec.as_mut() {
-            exec.halt(&mut *be);
-        }
-    }
 }
 
-impl StatefulAction for ReturnRope {
-    fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let ctx = skill_context(t)?;
-        let seed = self
-            .seeds
-            .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next_seed();
-        let speed: f64 = t.get_input("stroke_speed_mm_s")?;
+impl MovingSkill for ReturnAction {
+    const ID: &'static str = "ReturnRope";
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        let seed = seeds.next_seed();
+        let speed: f64 = t
+            .get_input("stroke_speed_mm_s")
+            .map_err(|e| Err(e.into()))?;
         if !(speed > 0.0 && speed <= 250.0) {
-            return Err(NodeError::new(format!(
+            return Err(Err(NodeError::new(format!(
                 "port `stroke_speed_mm_s`: {speed} is not in (0, 250] mm/s"
-            )));
+            ))));
         }
-        let max_strokes: i64 = t.get_input("max_strokes")?;
-        let tilt: f64 = t.get_input("tilt_deg")?;
+        let read = |t: &mut TickCtx<'_>| -> Result<(i64, f64, f64), NodeError> {
+            Ok((
+                t.get_input("max_strokes")?,
+                t.get_input("tilt_deg")?,
+                t.get_input("hand_force_max_n")?,
+            ))
+        };
+        let (max_strokes, tilt, hand_max) = read(t).map_err(Err)?;
         let start_s = crate::support::lock_backend(&ctx).now_s();
-        self.run = Some(Run {
+        // The first round is planned when this empty executor reports done.
+        let idle = Executor::new(ctx.robot.clone(), Vec::new(), hand_max);
+        let run = Run {
             ctx,
-            exec: None,
             hands: HandSettings {
                 stroke_speed: speed * 1e-3,
                 seed,
                 ..HandSettings::default()
             },
-            hand_max: t.get_input("hand_force_max_n")?,
+            hand_max,
             max_strokes: usize::try_from(max_strokes).unwrap_or(0),
             tilt: tilt.to_radians(),
             record: ReturnRecord {
@@ -243,42 +220,55 @@ impl StatefulAction for ReturnRope {
                 ..ReturnRecord::default()
             },
             seed,
-        });
-        self.on_running(t)
-    }
-
-    fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let Some(run) = self.run.as_mut() else {
-            return Err(NodeError::new("ReturnRope polled without a return"));
         };
-        match run.poll() {
-            Ok(false) => Ok(NodeStatus::Running),
-            Ok(true) => {
-                let mut run = self.run.take().expect("checked above");
-                run.finish();
-                tracing::info!(
-                    target: "hoist_skills",
-                    strokes = run.record.strokes,
-                    rope_mm = run.record.rope_returned_mm,
-                    tilt_deg = run.tilt.to_degrees(),
-                    "rope returned"
-                );
-                t.set_output("final_tilt_deg", run.tilt.to_degrees())?;
-                Ok(NodeStatus::Success)
-            }
-            Err(e) => {
-                let mut run = self.run.take().expect("checked above");
-                run.halt();
-                run.finish();
-                t.fail_with(e)
-            }
-        }
+        Ok((ReturnAction(run), idle))
     }
 
-    fn on_halted(&mut self, _t: &mut TickCtx<'_>) {
-        if let Some(mut run) = self.run.take() {
-            run.halt();
-            run.finish();
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
+    }
+
+    fn polled(&mut self, exec: &Executor) {
+        let r = &mut self.0.record;
+        r.max_hand_force_n = r
+            .max_hand_force_n
+            .max(exec.max_force_n[0])
+            .max(exec.max_force_n[1]);
+    }
+
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        _done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        let run = &mut self.0;
+        if let Some(exec) = run.next_round().map_err(SkillError::Input)? {
+            return Ok(Some(exec));
         }
+        run.finish();
+        tracing::info!(
+            target: "hoist_skills",
+            strokes = run.record.strokes,
+            rope_mm = run.record.rope_returned_mm,
+            tilt_deg = run.tilt.to_degrees(),
+            "rope returned"
+        );
+        t.set_output("final_tilt_deg", run.tilt.to_degrees())
+            .map_err(|e| SkillError::Input(e.to_string()))?;
+        Ok(None)
+    }
+
+    fn failed(
+        &mut self,
+        _t: &mut TickCtx<'_>,
+        _exec: Option<&Executor>,
+        _e: &SkillError,
+    ) -> Result<(), NodeError> {
+        self.0.finish();
+        Ok(())
+    }
+
+    fn halted(&mut self, _exec: &Executor) {
+        self.0.finish();
     }
 }

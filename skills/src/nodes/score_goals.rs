@@ -4,9 +4,9 @@
 use hoist_engine::{NodeStatus, PortDef, PortError, SyncAction, TickCtx, TickResult};
 use hoist_robot::ArmId;
 
-use crate::lifting::{InitGoalPairs, LiftMemory, ScoreRequest, Weights, score_pairs};
+use crate::lifting::{InitGoalPairs, LiftMemory, ScoreRequest, score_pairs};
 use crate::perception::DetectedRope;
-use crate::support::{Seeds, arm_input, skill_context};
+use crate::support::{ArmPort, Seeds, Weights, skill_context};
 use crate::support::{SkillError, measure};
 use crate::viz::GoalSample;
 
@@ -42,7 +42,7 @@ pub struct ScoreGoals {
 impl ScoreGoals {
     pub fn ports() -> Vec<PortDef> {
         vec![
-            PortDef::input::<String>("arm").doc("the arm to plan for: left or right"),
+            PortDef::input::<ArmPort>("arm").doc("the arm to plan for: left or right"),
             PortDef::input::<DetectedRope>("rope").doc("the rope from DetectRope"),
             PortDef::input::<f64>("tilt_deg").doc("the plate's measured tilt (deg)"),
             PortDef::input::<Weights>("weights")
@@ -72,7 +72,7 @@ impl SyncAction for ScoreGoals {
             .seeds
             .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
             .next_seed();
-        let arm: ArmId = arm_input(t, "arm")?;
+        let arm: ArmId = t.get_input::<ArmPort>("arm")?.0;
         let rope = t.get_input_arc::<DetectedRope>("rope")?;
         let tilt_deg: f64 = t.get_input("tilt_deg")?;
         let weights: Weights = t.get_input("weights")?;

@@ -1,11 +1,11 @@
 //! SwitchArm — hand the rope over to an arm, at its initial pulling pose.
 
-use hoist_engine::{NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
+use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
 
 use crate::lifting::Mode;
 use crate::lifting::running::{Running, common_ports, start_node, write_memory};
-use crate::support::Progress;
-use crate::support::{Seeds, fail};
+use crate::support::moving::{Moving, MovingSkill};
+use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError};
 
 /// SwitchArm: makes `to` the only arm holding the rope, at the initial pulling pose of the first
 /// of `pairs` whose approach and pull both plan (the pull shortened by `prediction`). The hand
@@ -20,68 +20,62 @@ use crate::support::{Seeds, fail};
 ///   `hand_force_max_n`. The hand that held the load still holds it in every case.
 /// - Halt: stops both arms; grippers keep what they hold.
 ///
-/// Ports: `to` (in: left | right); `pairs`, `prediction`, `memory`, `hand_force_max_n`,
+/// Ports: `to` (in, `hoist::Arm`: left | right, checked when the tree loads); `pairs`, `prediction`, `memory`, `hand_force_max_n`,
 /// `pull_speed_mm_s`, `check_hand_over` as Pull.
 ///
 /// ```xml
 /// <SwitchArm to="{arm}" pairs="{pairs}" prediction="{prediction}" memory="{memory}"/>
 /// ```
-#[derive(Default)]
-pub struct SwitchArm {
-    seeds: Option<Seeds>,
-    running: Option<Running>,
+pub type SwitchArm = Moving<SwitchAction>;
+
+/// SwitchArm's ports: the arm, then what every lifting action reads.
+pub fn ports() -> Vec<PortDef> {
+    let mut p =
+        vec![PortDef::input::<ArmPort>("to").doc("the arm that takes the rope: left or right")];
+    p.extend(common_ports());
+    p
 }
 
-impl SwitchArm {
-    pub fn ports() -> Vec<PortDef> {
-        let mut p =
-            vec![PortDef::input::<String>("to").doc("the arm that takes the rope: left or right")];
-        p.extend(common_ports());
-        p
-    }
-}
+/// A hand-over being carried out.
+pub struct SwitchAction(Running);
 
-impl StatefulAction for SwitchArm {
-    fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        match start_node(t, &mut self.seeds, "to", Mode::HandOver) {
-            Ok(r) => {
-                self.running = Some(r);
-                self.on_running(t)
-            }
-            Err(result) => result,
-        }
+impl MovingSkill for SwitchAction {
+    const ID: &'static str = "SwitchArm";
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: std::sync::Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        start_node(t, ctx, seeds, "to", Mode::HandOver).map(|(r, exec)| (SwitchAction(r), exec))
     }
 
-    fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let Some(r) = self.running.as_mut() else {
-            return Err(hoist_engine::NodeError::new(
-                "SwitchArm polled without an action",
-            ));
-        };
-        match r.poll() {
-            Ok(Progress::Running) => Ok(NodeStatus::Running),
-            Ok(Progress::Done) => {
-                let mut r = self.running.take().expect("checked above");
-                if let Some(mem) = r.inputs.memory.as_mut() {
-                    let p = &mut mem.prepared[r.arm.index()];
-                    p.add(&r.inputs.pairs.planning_s);
-                    p.motion += r.plan.motion_s;
-                }
-                write_memory(t, r.inputs.memory.take())?;
-                Ok(NodeStatus::Success)
-            }
-            Err(e) => {
-                let mut r = self.running.take().expect("checked above");
-                r.halt();
-                write_memory(t, r.memory_after_failure(&e))?;
-                Err(fail(e))
-            }
-        }
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
     }
 
-    fn on_halted(&mut self, _t: &mut TickCtx<'_>) {
-        if let Some(mut r) = self.running.take() {
-            r.halt();
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        let r = &mut self.0;
+        let _ = done;
+        if let Some(mem) = r.inputs.memory.as_mut() {
+            let p = &mut mem.prepared[r.arm.index()];
+            p.add(&r.inputs.pairs.planning_s);
+            p.motion += r.plan.motion_s;
         }
+        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
+        Ok(None)
+    }
+
+    fn failed(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        _exec: Option<&Executor>,
+        e: &SkillError,
+    ) -> Result<(), NodeError> {
+        write_memory(t, self.0.memory_after_failure(e))
     }
 }

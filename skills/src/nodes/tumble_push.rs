@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use hoist_engine::{NodeError, NodeStatus, PortDef, StatefulAction, TickCtx, TickResult};
+use hoist_engine::{NodeError, PortDef, PortError, TickCtx, TickResult};
 use hoist_robot::{
     ArmId, Backend, GripperCommand, JointTrajectory, Joints, RrtConfig, rrt_connect,
     time_parameterize,
@@ -12,10 +12,12 @@ use hoist_robot::{
 use nalgebra::{Point3, Translation3, Vector3};
 
 use crate::records::{PushSegment, TumbleRecord};
+use crate::support::Seeds;
 use crate::support::SkillContext;
 use crate::support::executor::{PushLimits, PushMeasure};
-use crate::support::{Executor, Measured, Progress, Step, measure, scene};
-use crate::support::{Seeds, skill_context};
+use crate::support::moving::{Moving, MovingSkill};
+use crate::support::{ArmPort, Weights};
+use crate::support::{Executor, Measured, SkillError, Step, measure, scene};
 use crate::tumbling::cartesian::{
     Order, at_speed, back_off, ik_free_sorted, line_path, log_no_path, timed,
 };
@@ -63,22 +65,22 @@ const MAX_APPROACHES: usize = 4;
 /// Ports: `tilt_deg` (in), `pushing_arm` (in, default left), `v_max_mm_s`, `gamma_deg`,
 /// `push_force_max_n`, `hand_force_max_n`, `tilt_step_deg`, `face_samples` (in), `end_tilt_deg`
 /// (out: the last planned tilt).
-#[derive(Default)]
-pub struct TumblePush {
-    seeds: Option<Seeds>,
-    run: Option<Run>,
-}
 
+/// What the executor is doing for the push.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Phase {
     /// Hand-overs before the push.
-    Prepare(Executor),
+    Prepare,
     /// The fingertip onto the first pushing point.
-    Approach(Executor),
+    Approach,
     /// Both arms along the plan.
-    Push(Executor),
+    Push,
     /// The fingertip backs off.
-    Retreat(Executor),
+    Retreat,
 }
+
+/// A phase with the steps that carry it out.
+type Planned = (Phase, Executor);
 
 struct Run {
     ctx: Arc<SkillContext>,
@@ -105,11 +107,11 @@ struct Run {
 /// single contact impulse of the simulated rigid fingertip is not a sustained force.
 const FORCE_WINDOW_S: f64 = 0.1;
 
-impl TumblePush {
-    pub fn ports() -> Vec<PortDef> {
-        vec![
+/// TumblePush's ports.
+pub fn ports() -> Vec<PortDef> {
+    vec![
             PortDef::input::<f64>("tilt_deg").doc("the plate's measured tilt (deg) the push starts from"),
-            PortDef::input::<String>("pushing_arm")
+            PortDef::input::<ArmPort>("pushing_arm")
                 .default("left")
                 .doc("the arm that pushes (the other holds the rope)"),
             PortDef::input::<f64>("v_max_mm_s")
@@ -127,12 +129,14 @@ impl TumblePush {
             PortDef::input::<f64>("tilt_step_deg")
                 .default("5")
                 .doc("tilt between planned instants (deg)"),
+            PortDef::input::<Weights>("tumble_weights")
+                .default("{@tumble_weights}")
+                .doc("weights k1, k2, k3 of the objective k1|F0|² + k2|F1|² + k3|T|²; default: the scenario's planner.tumble_weights (1;150;1 when the root has none)"),
             PortDef::input::<i64>("face_samples")
                 .default("40")
                 .doc("candidate pushing points on the face"),
             PortDef::output::<f64>("end_tilt_deg").doc("the last planned tilt (deg)"),
         ]
-    }
 }
 
 fn lock(ctx: &SkillContext) -> std::sync::MutexGuard<'_, dyn Backend + 'static> {
@@ -153,7 +157,7 @@ impl Run {
     }
 
     /// Plan from the measured state: hand-overs first if needed, else the approach and the push.
-    fn plan_next(&mut self) -> Result<Phase, String> {
+    fn plan_next(&mut self) -> Result<Planned, String> {
         let ctx = self.ctx.clone();
         let m = measure(&ctx).map_err(|e| e.to_string())?;
         self.holder = self.holder_now(&m)?;
@@ -186,22 +190,25 @@ impl Run {
                 Order::AsGiven,
                 (0.08, 0.05, 0.08),
             )?;
-            return Ok(Phase::Prepare(Executor::new(
-                ctx.robot.clone(),
-                vec![
-                    Step::Release {
-                        arm: self.pusher,
-                        keeper: self.holder,
-                    },
-                    Step::Move {
-                        arm: self.pusher,
-                        what: "back-off from the rope",
-                        trajectory: away,
-                        pull: false,
-                    },
-                ],
-                self.hand_max,
-            )));
+            return Ok((
+                Phase::Prepare,
+                Executor::new(
+                    ctx.robot.clone(),
+                    vec![
+                        Step::Release {
+                            arm: self.pusher,
+                            keeper: self.holder,
+                        },
+                        Step::Move {
+                            arm: self.pusher,
+                            what: "back-off from the rope",
+                            trajectory: away,
+                            pull: false,
+                        },
+                    ],
+                    self.hand_max,
+                ),
+            ));
         }
         let full = self.plan_push(&sc, &m)?;
         if ctx.viz.is_attached() {
@@ -324,25 +331,28 @@ impl Run {
         lock(&ctx)
             .gripper(self.pusher, GripperCommand::close())
             .map_err(|e| e.to_string())?;
-        Ok(Phase::Approach(Executor::new(
-            ctx.robot.clone(),
-            vec![
-                Step::Settle(0.7),
-                Step::Move {
-                    arm: self.pusher,
-                    what: "approach to the pushing face",
-                    trajectory: transfer,
-                    pull: false,
-                },
-                Step::Move {
-                    arm: self.pusher,
-                    what: "move onto the first pushing point",
-                    trajectory: press_in,
-                    pull: false,
-                },
-            ],
-            self.hand_max,
-        )))
+        Ok((
+            Phase::Approach,
+            Executor::new(
+                ctx.robot.clone(),
+                vec![
+                    Step::Settle(0.7),
+                    Step::Move {
+                        arm: self.pusher,
+                        what: "approach to the pushing face",
+                        trajectory: transfer,
+                        pull: false,
+                    },
+                    Step::Move {
+                        arm: self.pusher,
+                        what: "move onto the first pushing point",
+                        trajectory: press_in,
+                        pull: false,
+                    },
+                ],
+                self.hand_max,
+            ),
+        ))
     }
 
     /// The push from the measured state, with the pusher's reach checked against the holder
@@ -411,7 +421,7 @@ impl Run {
         taker: ArmId,
         guide: &Point3<f64>,
         hands: &HandSettings,
-    ) -> Result<Phase, String> {
+    ) -> Result<Planned, String> {
         if self.hand_overs >= MAX_HAND_OVERS {
             return Err(format!(
                 "no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"
@@ -464,18 +474,17 @@ impl Run {
             }
         }
         match best {
-            Some(t) => Ok(Phase::Prepare(Executor::new(
-                self.ctx.robot.clone(),
-                t.steps,
-                self.hand_max,
-            ))),
+            Some(t) => Ok((
+                Phase::Prepare,
+                Executor::new(self.ctx.robot.clone(), t.steps, self.hand_max),
+            )),
             None => Err(format!("hand-over before the push: {last}")),
         }
     }
 
     /// The push of the planned stretch, once the fingertip is on the face: its record opened,
     /// both arms' trajectories handed to the executor as one [`Step::Push`].
-    fn push_phase(&mut self) -> Result<Phase, String> {
+    fn push_phase(&mut self) -> Result<Planned, String> {
         let Ready {
             plan,
             whole,
@@ -508,21 +517,24 @@ impl Run {
         let more = plan.instants.len() < whole.instants.len()
             && last.tilt < self.ctx.plate.model.tipping_tilt();
         self.stretch = Some((last.tilt, last.press_direction, more));
-        Ok(Phase::Push(Executor::new(
-            self.ctx.robot.clone(),
-            vec![Step::Push {
-                pusher: self.pusher,
-                holder: self.holder,
-                push,
-                rope,
-                limits: PushLimits {
-                    push_n: self.settings.push_force_max,
-                    hand_n: self.hand_max,
-                    window_s: FORCE_WINDOW_S,
-                },
-            }],
-            self.hand_max,
-        )))
+        Ok((
+            Phase::Push,
+            Executor::new(
+                self.ctx.robot.clone(),
+                vec![Step::Push {
+                    pusher: self.pusher,
+                    holder: self.holder,
+                    push,
+                    rope,
+                    limits: PushLimits {
+                        push_n: self.settings.push_force_max,
+                        hand_n: self.hand_max,
+                        window_s: FORCE_WINDOW_S,
+                    },
+                }],
+                self.hand_max,
+            ),
+        ))
     }
 
     /// What the push's executor measured, into the record (after it finished or failed).
@@ -539,7 +551,7 @@ impl Run {
         }
     }
 
-    fn retreat(&mut self) -> Result<Phase, String> {
+    fn retreat(&mut self) -> Result<Planned, String> {
         let ctx = self.ctx.clone();
         let m = measure(&ctx).map_err(|e| e.to_string())?;
         let (end_tilt, press) = self
@@ -565,16 +577,19 @@ impl Run {
             (0.10, 0.02, 0.05),
         )
         .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
-        Ok(Phase::Retreat(Executor::new(
-            ctx.robot.clone(),
-            vec![Step::Move {
-                arm: self.pusher,
-                what: "back-off from the plate",
-                trajectory: away,
-                pull: false,
-            }],
-            self.hand_max,
-        )))
+        Ok((
+            Phase::Retreat,
+            Executor::new(
+                ctx.robot.clone(),
+                vec![Step::Move {
+                    arm: self.pusher,
+                    what: "back-off from the plate",
+                    trajectory: away,
+                    pull: false,
+                }],
+                self.hand_max,
+            ),
+        ))
     }
 
     fn write_record(&mut self) {
@@ -585,37 +600,9 @@ impl Run {
         }
     }
 
-    /// Advance; `Ok(true)` when finished.
-    fn poll(&mut self) -> Result<bool, String> {
-        loop {
-            let ctx = self.ctx.clone();
-            let (Phase::Prepare(exec)
-            | Phase::Approach(exec)
-            | Phase::Push(exec)
-            | Phase::Retreat(exec)) = &mut self.phase;
-            let progress = exec.poll(&mut *lock(&ctx));
-            if let Phase::Push(exec) = &self.phase {
-                let measured = exec.push.clone();
-                self.measured_push(&measured);
-            }
-            if progress.map_err(|e| e.to_string())? == Progress::Running {
-                return Ok(false);
-            }
-            match self.phase {
-                Phase::Prepare(_) => self.phase = self.plan_next()?,
-                Phase::Approach(_) => self.phase = self.push_phase()?,
-                Phase::Push(_) => self.phase = self.retreat()?,
-                Phase::Retreat(_) => match self.next_stretch()? {
-                    Some(phase) => self.phase = phase,
-                    None => return Ok(true),
-                },
-            }
-        }
-    }
-
     /// After a stretch: the next one planned from the measured tilt, or `None` when the push is
     /// done (the last stretch ended past the tipping tilt, or the plate is past it).
-    fn next_stretch(&mut self) -> Result<Option<Phase>, String> {
+    fn next_stretch(&mut self) -> Result<Option<Planned>, String> {
         let Some((end, _, true)) = self.stretch else {
             return Ok(None);
         };
@@ -643,41 +630,67 @@ impl Run {
         let _ = be.halt(ArmId::Left);
         let _ = be.halt(ArmId::Right);
     }
+
+    /// The phase after `done` finished: the next one, or `None` when the push is over.
+    fn after(&mut self, done: Phase) -> Result<Option<Planned>, String> {
+        Ok(Some(match done {
+            Phase::Prepare => self.plan_next()?,
+            Phase::Approach => self.push_phase()?,
+            Phase::Push => self.retreat()?,
+            Phase::Retreat => return self.next_stretch(),
+        }))
+    }
 }
 
-impl StatefulAction for TumblePush {
-    fn on_start(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let ctx = skill_context(t)?;
-        let seed = self
-            .seeds
-            .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next_seed();
-        let tilt_deg: f64 = t.get_input("tilt_deg")?;
-        let pusher: String = t.get_input("pushing_arm")?;
-        let pusher: ArmId = pusher
-            .trim()
-            .parse()
-            .map_err(|e| NodeError::new(format!("port `pushing_arm`: {e}")))?;
-        let samples: i64 = t.get_input("face_samples")?;
-        let settings = TumbleSettings {
-            v_max: t.get_input::<f64>("v_max_mm_s")? * 1e-3,
-            gamma: t.get_input::<f64>("gamma_deg")?.to_radians(),
-            push_force_max: t.get_input("push_force_max_n")?,
-            tilt_step: t.get_input::<f64>("tilt_step_deg")?.to_radians(),
-            face_samples: usize::try_from(samples).unwrap_or(0),
-            ..TumbleSettings::default()
+/// TumblePush as a moving skill: plan on start, one executor per phase.
+pub struct TumbleAction(Run);
+
+pub type TumblePush = Moving<TumbleAction>;
+
+impl MovingSkill for TumbleAction {
+    const ID: &'static str = "TumblePush";
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        let seed = seeds.next_seed();
+        let read = |t: &mut TickCtx<'_>| -> Result<_, NodeError> {
+            let tilt_deg: f64 = t.get_input("tilt_deg")?;
+            let pusher: ArmId = t.get_input::<ArmPort>("pushing_arm")?.0;
+            let samples: i64 = t.get_input("face_samples")?;
+            let settings = TumbleSettings {
+                v_max: t.get_input::<f64>("v_max_mm_s")? * 1e-3,
+                gamma: t.get_input::<f64>("gamma_deg")?.to_radians(),
+                push_force_max: t.get_input("push_force_max_n")?,
+                tilt_step: t.get_input::<f64>("tilt_step_deg")?.to_radians(),
+                face_samples: usize::try_from(samples).unwrap_or(0),
+                weights: match t.get_input::<Weights>("tumble_weights") {
+                    Ok(w) => w.0,
+                    Err(PortError::EntryNotSet { .. }) => TumbleSettings::default().weights,
+                    Err(e) => return Err(e.into()),
+                },
+                ..TumbleSettings::default()
+            };
+            settings
+                .validate()
+                .map_err(|e| NodeError::new(format!("TumblePush settings: {e}")))?;
+            Ok((
+                tilt_deg,
+                pusher,
+                settings,
+                t.get_input::<f64>("hand_force_max_n")?,
+            ))
         };
-        if let Err(e) = settings.validate() {
-            return Err(NodeError::new(format!("TumblePush settings: {e}")));
-        }
-        let idle = Executor::new(ctx.robot.clone(), Vec::new(), 0.0);
+        let (tilt_deg, pusher, settings, hand_max) = read(t).map_err(Err)?;
         let mut run = Run {
             ctx,
             pusher,
             holder: pusher.other(),
-            phase: Phase::Retreat(idle),
+            phase: Phase::Prepare,
             settings,
-            hand_max: t.get_input("hand_force_max_n")?,
+            hand_max,
             start_tilt: tilt_deg.to_radians(),
             hand_overs: 0,
             need: None,
@@ -687,21 +700,36 @@ impl StatefulAction for TumblePush {
             seed,
         };
         match run.plan_next() {
-            Ok(phase) => run.phase = phase,
-            Err(e) => return t.fail_with(e),
+            Ok((phase, exec)) => {
+                run.phase = phase;
+                Ok((TumbleAction(run), exec))
+            }
+            Err(e) => Err(t.fail_with(e)),
         }
-        self.run = Some(run);
-        self.on_running(t)
     }
 
-    fn on_running(&mut self, t: &mut TickCtx<'_>) -> TickResult {
-        let Some(run) = self.run.as_mut() else {
-            return Err(NodeError::new("TumblePush polled without a push"));
-        };
-        match run.poll() {
-            Ok(false) => Ok(NodeStatus::Running),
-            Ok(true) => {
-                let mut run = self.run.take().expect("checked above");
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
+    }
+
+    fn polled(&mut self, exec: &Executor) {
+        if self.0.phase == Phase::Push {
+            self.0.measured_push(&exec.push);
+        }
+    }
+
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        _done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        let run = &mut self.0;
+        match run.after(run.phase).map_err(SkillError::Input)? {
+            Some((phase, exec)) => {
+                run.phase = phase;
+                Ok(Some(exec))
+            }
+            None => {
                 run.write_record();
                 let end = run.record.as_ref().map_or(0.0, |r| r.pushed_to_tilt_deg);
                 if let Some(r) = &run.record {
@@ -714,23 +742,27 @@ impl StatefulAction for TumblePush {
                         "tumbled"
                     );
                 }
-                t.set_output("end_tilt_deg", end)?;
-                Ok(NodeStatus::Success)
-            }
-            Err(e) => {
-                let mut run = self.run.take().expect("checked above");
-                run.halt();
-                run.write_record();
-                t.fail_with(e)
+                t.set_output("end_tilt_deg", end)
+                    .map_err(|e| SkillError::Input(e.to_string()))?;
+                Ok(None)
             }
         }
     }
 
-    fn on_halted(&mut self, _t: &mut TickCtx<'_>) {
-        if let Some(mut run) = self.run.take() {
-            run.halt();
-            run.write_record();
-        }
+    fn failed(
+        &mut self,
+        _t: &mut TickCtx<'_>,
+        _exec: Option<&Executor>,
+        _e: &SkillError,
+    ) -> Result<(), NodeError> {
+        self.0.halt();
+        self.0.write_record();
+        Ok(())
+    }
+
+    fn halted(&mut self, _exec: &Executor) {
+        self.0.halt();
+        self.0.write_record();
     }
 }
 

@@ -234,6 +234,17 @@ impl Executor {
             return Ok(());
         };
         let (pusher, holder, limits) = (*pusher, *holder, *limits);
+        self.sample_push(be, pusher, holder, limits)
+    }
+
+    /// One reading of the push's forces into the window, checked against the limits.
+    fn sample_push(
+        &mut self,
+        be: &mut dyn Backend,
+        pusher: ArmId,
+        holder: ArmId,
+        limits: PushLimits,
+    ) -> Result<(), SkillError> {
         let push_f = be.wrench(pusher)?.force.norm();
         let hand_f = be.wrench(holder)?.force.norm();
         let now = be.now_s();
@@ -356,12 +367,14 @@ impl Executor {
                 holder,
                 push,
                 rope,
-                ..
+                limits,
             } => {
                 Self::execute_from_here(be, *pusher, "push", push)?;
                 Self::execute_from_here(be, *holder, "rope profile of the push", rope)?;
                 self.push.start_s = be.now_s();
                 self.push.recent.clear();
+                // The window starts with the forces as the push starts.
+                self.sample_push(be, *pusher, *holder, *limits)?;
             }
         }
         Ok(())

@@ -5,20 +5,22 @@
 //!
 //! Nothing here knows a phase of the task: the lifting and tumbling planners build on it.
 
-pub mod arm_motion;
 pub mod context;
 pub mod error;
 pub mod executor;
+pub mod joint_motion;
 pub mod measure;
+pub mod moving;
 pub mod plate;
 pub mod plate_knowledge;
 pub mod ports;
 pub mod seeds;
+pub mod weights;
 
 use std::sync::{Arc, MutexGuard};
 
 use hoist_engine::{NodeError, TickCtx};
-use hoist_robot::{ArmId, Backend};
+use hoist_robot::Backend;
 
 use crate::records::SkillLog;
 
@@ -30,6 +32,7 @@ pub use plate::{ComPosition, HookCorner, InvalidPlate, PlateModel};
 pub use plate_knowledge::PlateKnowledge;
 pub use ports::{ArmPort, GripperAction, JointsDeg};
 pub use seeds::Seeds;
+pub use weights::Weights;
 
 /// The context every skill needs, fetched when the node runs (so trees validate, and `hoist
 /// nodes` lists the skills, without a robot).
@@ -37,14 +40,6 @@ pub fn skill_context(t: &TickCtx<'_>) -> Result<Arc<SkillContext>, NodeError> {
     t.resource::<SkillContext>().ok_or_else(|| {
         t.fail("this skill needs a robot back end: run the tree with `hoist run` (the simulator or --backend ur3e)")
     })
-}
-
-/// The arm named by a string port ("left" / "right").
-pub fn arm_input(t: &TickCtx<'_>, port: &str) -> Result<ArmId, NodeError> {
-    let s: String = t.get_input(port)?;
-    s.trim()
-        .parse::<ArmId>()
-        .map_err(|e| NodeError::new(format!("port `{port}`: {e}")))
 }
 
 /// The back end, locked. A panic in another thread while it held the lock does not make the

@@ -1,5 +1,6 @@
-//! [`Weights`]: ω = [ω_length, ω_load, ω_grasps] of the goal quality Q = ωᵀf (paper eq. J), as a
-//! port type that reads the spellings people write.
+//! [`Weights`]: three non-negative weights as a port type that reads the spellings people write —
+//! ω = [ω_length, ω_load, ω_grasps] of the lifting's goal quality Q = ωᵀf (paper eq. J), and
+//! [k1, k2, k3] of the tumbling objective k1|F0|² + k2|F1|² + k3|T|².
 
 use hoist_engine::{PortValue, Value};
 use serde::{Deserialize, Serialize};
