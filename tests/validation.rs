@@ -185,3 +185,14 @@ fn validate_command_exits_2_and_prints_file_line_col() {
     );
     assert!(err.contains("6 problems"), "{err}");
 }
+
+#[test]
+fn a_crane_skill_with_a_misspelt_arm_fails_validation_at_the_value() {
+    let path = fixture("invalid/crane_arm_typo.xml");
+    let (code, _, err) = hoist(&["validate", &path.to_string_lossy()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("crane_arm_typo.xml:5:16:") && err.contains("lfet"),
+        "{err}"
+    );
+}

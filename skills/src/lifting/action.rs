@@ -14,8 +14,8 @@
 use std::collections::BTreeMap;
 use std::time::Instant;
 
-use hoist_robot::{ArmId, GraspSet, Joints, PlanningScene, ik::joint_distance_sq, init_grasps};
-use nalgebra::{Isometry3, Point3};
+use hoist_robot::{ArmId, Joints, PlanningScene, ik::joint_distance_sq};
+use nalgebra::Point3;
 
 use super::init_goal::{InitGoalPair, InitGoalPairs, SharedGraspPlan, goal_element};
 use super::motion::{
@@ -110,14 +110,14 @@ pub struct ActionInput<'a> {
 
 /// Counts of why candidates failed, for the failure reason.
 #[derive(Default)]
-struct Tally(BTreeMap<MotionFailure, usize>, usize);
+pub(super) struct Tally(BTreeMap<MotionFailure, usize>, usize);
 
 impl Tally {
-    fn add(&mut self, f: MotionFailure) {
+    pub(super) fn add(&mut self, f: MotionFailure) {
         *self.0.entry(f).or_default() += 1;
         self.1 += 1;
     }
-    fn summary(&self) -> String {
+    pub(super) fn summary(&self) -> String {
         if self.1 == 0 {
             return "nothing to try".into();
         }
@@ -176,7 +176,7 @@ pub fn plan_action(
                 force_n: m.force[arm.index()],
             })
         }
-        Mode::Regrip => plan_regrip(inp, arm),
+        Mode::Regrip => super::regrip::plan_regrip(inp, arm),
         _ => plan_pairs(inp, arm, mode, held),
     }?;
     plan.motion_s = t0.elapsed().as_secs_f64();
@@ -184,7 +184,7 @@ pub fn plan_action(
 }
 
 impl ActionPlan {
-    fn empty() -> ActionPlan {
+    pub(super) fn empty() -> ActionPlan {
         ActionPlan {
             steps: Vec::new(),
             pair: None,
@@ -200,71 +200,26 @@ impl ActionPlan {
 }
 
 /// Scenes of the measured world with `arm`'s gripper at `width` and the plate at `tilt`.
-fn scene_with(inp: &ActionInput<'_>, arm: ArmId, width: f64, tilt: f64) -> PlanningScene {
+pub(super) fn scene_with(
+    inp: &ActionInput<'_>,
+    arm: ArmId,
+    width: f64,
+    tilt: f64,
+) -> PlanningScene {
     let mut s = scene(inp.ctx, inp.measured, tilt);
     s.set_gripper_width(arm, width);
     s
 }
 
-fn open_width(inp: &ActionInput<'_>, arm: ArmId) -> f64 {
+pub(super) fn open_width(inp: &ActionInput<'_>, arm: ArmId) -> f64 {
     inp.ctx.robot.arm(arm).gripper().max_width()
 }
 
-fn rope_width(_inp: &ActionInput<'_>) -> f64 {
+pub(super) fn rope_width(_inp: &ActionInput<'_>) -> f64 {
     2.0 * hoist_robot::rope::DEFAULT_RADIUS_M
 }
 
-fn plan_regrip(inp: &ActionInput<'_>, arm: ArmId) -> Result<ActionPlan, SkillError> {
-    let m = inp.measured;
-    let i = arm.index();
-    let s = &inp.settings;
-    let sc = scene_with(inp, arm, open_width(inp, arm), inp.tilt);
-    let grasps = &inp.ctx.grasps;
-    let mut cands = inp.pairs.init.candidates.clone();
-    cands.sort_by(|a, b| {
-        joint_distance_sq(&a.q, &m.q[i]).total_cmp(&joint_distance_sq(&b.q, &m.q[i]))
-    });
-    let mut tally = Tally::default();
-    for (k, c) in cands.iter().take(s.max_tries).enumerate() {
-        let Some(g) = grasps.get(c.grasp) else {
-            continue;
-        };
-        let tcp = inp.pairs.init.pose * g.element_t_tcp;
-        match plan_approach(
-            &sc,
-            arm,
-            &m.q[i],
-            &tcp,
-            c.ik_branch(),
-            &c.q,
-            &s.motion,
-            inp.seed.wrapping_add(k as u64),
-        ) {
-            Ok(a) => {
-                let mut steps = Vec::new();
-                if m.holds[i] || m.width[i] < open_width(inp, arm) - 1e-3 {
-                    steps.push(Step::Open(arm));
-                }
-                push_approach(&mut steps, &sc, arm, &a, s)?;
-                steps.push(Step::Close(arm));
-                steps.push(Step::Settle(s.settle_s));
-                steps.push(Step::VerifyHold(arm, "after closing"));
-                let mut p = ActionPlan::empty();
-                p.steps = steps;
-                p.passed_over = tally.summary();
-                return Ok(p);
-            }
-            Err(f) => tally.add(f),
-        }
-    }
-    Err(SkillError::NoPlan {
-        arm,
-        what: "no approach to the initial pulling pose",
-        summary: tally.summary(),
-    })
-}
-
-fn push_approach(
+pub(super) fn push_approach(
     steps: &mut Vec<Step>,
     sc: &PlanningScene,
     arm: ArmId,
@@ -480,7 +435,7 @@ fn plan_candidate(
     // pull.)
     let hands_over = |q_end: &Joints, q_other: &Joints| {
         last || !s.check_hand_over
-            || can_take_over(inp, other, arm, q_end, q_other, &goal, tilt_later)
+            || super::hand_over::can_take_over(inp, other, arm, q_end, q_other, &goal, tilt_later)
     };
     // Yes²: the other arm (free by now) is in the way of the lifted plate: move it first.
     let other_hit_by_plate = |sc: &PlanningScene, q: &Joints| {
@@ -625,52 +580,4 @@ fn plan_candidate(
         },
         handed,
     ))
-}
-
-/// Whether `taker` (at `q_taker`, gripper open) has a collision-free grasp on the rope from the
-/// guide sheave to `goal`, above the hand of `holder` (at `q_holder`), with the plate at `tilt`.
-pub fn can_take_over(
-    inp: &ActionInput<'_>,
-    taker: ArmId,
-    holder: ArmId,
-    q_holder: &Joints,
-    q_taker: &Joints,
-    goal: &Point3<f64>,
-    tilt: f64,
-) -> bool {
-    let ctx = inp.ctx;
-    let mut sc = scene(ctx, inp.measured, tilt);
-    sc.set_joints(holder, *q_holder);
-    sc.set_gripper_width(holder, rope_width(inp));
-    sc.set_joints(taker, *q_taker);
-    sc.set_gripper_width(taker, open_width(inp, taker));
-    can_grasp_line(&sc, taker, &ctx.grasps, &inp.pairs.guide, goal, q_taker)
-}
-
-/// Whether `arm` has a collision-free annotated grasp somewhere on the straight rope from
-/// `guide` to `end` (elements every 5 cm, stopping 10 cm short of `end`'s hand).
-pub fn can_grasp_line(
-    sc: &PlanningScene,
-    arm: ArmId,
-    grasps: &GraspSet,
-    guide: &Point3<f64>,
-    end: &Point3<f64>,
-    seed: &Joints,
-) -> bool {
-    let len = (end - guide).norm();
-    let up = (guide - end) / len.max(1e-9);
-    let shoulder = sc.robot().base(arm) * Point3::new(0.0, 0.0, hoist_robot::ur3e::DH.d1);
-    let mut l = 0.3;
-    while l < len - 0.10 {
-        let c = guide - up * l;
-        l += 0.05;
-        if (c - shoulder).norm() > 0.91 {
-            continue;
-        }
-        let frame: Isometry3<f64> = hoist_robot::element_frame(&c, &up);
-        if init_grasps(sc, arm, grasps, &frame, seed).n_init() > 0 {
-            return true;
-        }
-    }
-    false
 }

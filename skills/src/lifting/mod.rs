@@ -18,11 +18,13 @@ pub use scoring::{Exclusions, Held, ScoreSettings, initial_grasp, score_goals};
 
 mod action;
 mod goal_region;
+mod hand_over;
 mod init_goal;
 mod memory;
 mod motion;
 mod prediction;
 mod quality;
+mod regrip;
 pub mod running;
 mod score_request;
 mod scoring;

@@ -5,11 +5,8 @@
 use std::sync::Arc;
 
 use hoist_engine::{NodeError, PortDef, PortError, TickCtx, TickResult};
-use hoist_robot::{
-    ArmId, Backend, GripperCommand, JointTrajectory, Joints, RrtConfig, rrt_connect,
-    time_parameterize,
-};
-use nalgebra::{Point3, Translation3, Vector3};
+use hoist_robot::{ArmId, Backend, GripperCommand, JointTrajectory};
+use nalgebra::{Point3, Vector3};
 
 use crate::records::{PushSegment, TumbleRecord};
 use crate::support::Seeds;
@@ -18,28 +15,17 @@ use crate::support::executor::{PushLimits, PushMeasure};
 use crate::support::moving::{Moving, MovingSkill};
 use crate::support::{ArmPort, Weights};
 use crate::support::{Executor, Measured, SkillError, Step, measure, scene};
-use crate::tumbling::cartesian::{
-    Order, at_speed, back_off, ik_free_sorted, line_path, log_no_path, timed,
-};
-use crate::tumbling::optimiser::{
-    RopeAction, TumblePlan, TumblePlanner, TumbleSettings, TumbleSite,
-};
-use crate::tumbling::push::{PushReach, holder_reach, resample, rope_profile};
+use crate::tumbling::cartesian::{Order, back_off, timed};
+use crate::tumbling::optimiser::{TumblePlan, TumbleSettings};
+use crate::tumbling::push::holder_reach;
+use crate::tumbling::push_plan::{PlannedPush, RopeNeed, plan_approach, plan_push};
 use crate::tumbling::rope_hands::{HandSettings, OPEN_WIDTH, Then, take_over};
 use crate::tumbling::tilt::measure_tilt;
 
-/// Rope given in each loosened state s_i′ (m of pulling rope).
-const LOOSEN_M: f64 = 0.015;
-/// Pushing points tried, from the tumbling plane toward the robot along the pivot edge (m).
-const PUSH_OFFSETS: [f64; 3] = [0.0, 0.06, 0.10];
 /// Most hand-overs before each stretch of the push.
 const MAX_HAND_OVERS: usize = 3;
 /// Most stretches of one push.
 const MAX_SEGMENTS: usize = 4;
-/// The fingertip starts this far back from the first pushing point (m), the first that plans.
-const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
-/// Poses behind the first pushing point the approach is planned to, at most.
-const MAX_APPROACHES: usize = 4;
 
 /// TumblePush: pushes the plate over from its measured tilt `tilt_deg`. The optimal sliding push
 /// (force problems per instant with clarabel, the sequence by dynamic programming under the
@@ -174,43 +160,16 @@ impl Run {
             return self.hand_over(&sc, self.pusher.other(), &guide, &hands);
         }
         if m.holds[self.pusher.index()] {
-            // Both hold: the pusher lets go and backs off.
-            let pose = ctx.robot.tcp_pose(self.pusher, &m.q[self.pusher.index()]);
-            let mut open = sc.clone();
-            open.set_gripper_width(self.pusher, OPEN_WIDTH);
-            let away = back_off(
-                &open,
-                self.pusher,
-                &[
-                    pose.rotation * -Vector3::z(),
-                    -Vector3::x(),
-                    -Vector3::z(),
-                    Vector3::z(),
-                ],
-                Order::AsGiven,
-                (0.08, 0.05, 0.08),
-            )?;
-            return Ok((
-                Phase::Prepare,
-                Executor::new(
-                    ctx.robot.clone(),
-                    vec![
-                        Step::Release {
-                            arm: self.pusher,
-                            keeper: self.holder,
-                        },
-                        Step::Move {
-                            arm: self.pusher,
-                            what: "back-off from the rope",
-                            trajectory: away,
-                            pull: false,
-                        },
-                    ],
-                    self.hand_max,
-                ),
-            ));
+            return self.release_pusher(&sc, &m);
         }
-        let full = self.plan_push(&sc, &m)?;
+        let full = plan_push(
+            &self.ctx,
+            &sc,
+            &m,
+            self.pusher,
+            &self.settings,
+            self.start_tilt,
+        )?;
         if ctx.viz.is_attached() {
             ctx.viz.push_plan(&crate::viz::PushPlanView::from_plan(
                 &full.plan,
@@ -254,73 +213,16 @@ impl Run {
         };
         let taken = profile.last().map_or(0.0, |p| p.1);
         let rope_traj = timed(&rope, 1.0).map_err(|e| format!("the rope hand: {e}"))?;
-        // The approach: RRT-Connect to a pose behind the first pushing point, then straight on.
         let first = push[0].1;
-        let tcp = ctx.robot.tcp_pose(self.pusher, &first);
         let press = plan.instants[0].press_direction;
-        let mut closed = sc.clone();
-        closed.set_gripper_width(self.pusher, 0.0);
-        // Behind the first point along the tool's axis or the face normal, as far as it goes.
-        let tool_z = tcp.rotation * Vector3::z();
-        let mut approaches = Vec::new();
-        'search: for back in PRE_PUSH_M {
-            for dir in [tool_z, press] {
-                let pre_pose = Translation3::from(-dir * back) * tcp;
-                for pre in ik_free_sorted(&closed, self.pusher, &pre_pose, &first) {
-                    let want = back - 0.004;
-                    let (onto, covered) =
-                        line_path(&closed, self.pusher, &pre, &pre_pose, &dir, want, 0.005);
-                    if covered < want - 1e-6 {
-                        continue;
-                    }
-                    // Onto the push's own first configuration, in time (the line may end on
-                    // another IK branch).
-                    let mut onto = onto;
-                    onto.push(first);
-                    if let Ok(press_in) = timed(&at_speed(&onto, 0.005, 0.03), 1.0) {
-                        approaches.push((pre, press_in));
-                        if approaches.len() == MAX_APPROACHES {
-                            break 'search;
-                        }
-                    }
-                }
-            }
-        }
-        if approaches.is_empty() {
-            return Err(format!(
-                "the {} arm cannot reach a pose behind the first pushing point",
-                self.pusher
-            ));
-        }
-        // RRT-Connect to the first pose behind the face it reaches, the nearest first.
-        let q_now = m.q[self.pusher.index()];
-        let mut found = None;
-        let mut last = String::new();
-        for (k, (pre, press_in)) in approaches.iter().enumerate() {
-            let config = RrtConfig {
-                seed: self.seed,
-                // An iteration budget, not a time limit: the run stays reproducible.
-                max_iterations: if k == 0 { 8000 } else { 4000 },
-                ..RrtConfig::default()
-            };
-            match rrt_connect(&closed, self.pusher, &q_now, pre, &config) {
-                Ok(path) => {
-                    found = Some((path, press_in.clone()));
-                    break;
-                }
-                Err(e) => {
-                    log_no_path(&closed, self.pusher, &q_now, pre, "TumblePush approach", &e);
-                    last = e.to_string();
-                }
-            }
-        }
-        let (path, press_in) = found.ok_or_else(|| {
-            format!(
-                "the {} arm: no path to the pushing face: {last}",
-                self.pusher
-            )
-        })?;
-        let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
+        let (transfer, press_in) = plan_approach(
+            &sc,
+            self.pusher,
+            &first,
+            &press,
+            &m.q[self.pusher.index()],
+            self.seed,
+        )?;
         self.ready = Some(Ready {
             plan,
             whole,
@@ -355,61 +257,47 @@ impl Run {
         ))
     }
 
-    /// The push from the measured state, with the pusher's reach checked against the holder
-    /// where it is: the plan, the pusher's samples and trajectory (slowed where a joint needs
-    /// it) and the holder's rope profile (time s, rope taken in m) at the same pace.
-    fn plan_push(
+    /// Both hold the rope: the pusher lets go (the holder keeps it) and backs off.
+    fn release_pusher(
         &self,
         sc: &hoist_robot::PlanningScene,
         m: &Measured,
-    ) -> Result<PlannedPush, String> {
+    ) -> Result<Planned, String> {
         let ctx = &self.ctx;
-        let k = &ctx.plate;
-        let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)
-            .map_err(|e| e.to_string())?;
-        let mut planner = TumblePlanner::new(self.settings.clone()).map_err(|e| e.to_string())?;
-        // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
-        let mut attempt = None;
-        let clock = std::time::Instant::now();
-        for along in PUSH_OFFSETS {
-            let mut reach =
-                PushReach::new(sc.clone(), self.pusher, k.clone(), m.q[self.pusher.index()]);
-            reach.along = along;
-            let result = planner.plan_checked(&k.model, &site, self.start_tilt, |c| reach.check(c));
-            match result.map_err(|e| (e.to_string(), e)) {
-                // A push the arm cannot follow in time (near a singularity) tries the next plane.
-                Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
-                    Ok((slow, push, traj)) => {
-                        attempt = Some(Ok((plan, slow, push, traj)));
-                        break;
-                    }
-                    Err(e) => attempt = Some(Err(format!("the push: {e}"))),
-                },
-                Err((text, e)) => {
-                    let kinematic = matches!(
-                        e,
-                        crate::tumbling::optimiser::TumbleError::NoSequence { .. }
-                    );
-                    attempt = Some(Err(format!("tumbling plan: {text}")));
-                    if !kinematic {
-                        break;
-                    }
-                }
-            }
-        }
-        let (mut plan, slow, push, push_traj) = attempt.expect("at least one offset")?;
-        // Every attempt counts: force problems, sequences and the lazy kinematic checks.
-        plan.planning_s = clock.elapsed().as_secs_f64();
-        let falls = f64::from(ctx.robot.layout().falls);
-        let mut profile = rope_profile(&plan, falls, LOOSEN_M);
-        profile.iter_mut().for_each(|p| p.0 *= slow);
-        Ok(PlannedPush {
-            plan,
-            slow,
-            push,
-            push_traj,
-            profile: resample(&profile, 0.1),
-        })
+        let pose = ctx.robot.tcp_pose(self.pusher, &m.q[self.pusher.index()]);
+        let mut open = sc.clone();
+        open.set_gripper_width(self.pusher, OPEN_WIDTH);
+        let away = back_off(
+            &open,
+            self.pusher,
+            &[
+                pose.rotation * -Vector3::z(),
+                -Vector3::x(),
+                -Vector3::z(),
+                Vector3::z(),
+            ],
+            Order::AsGiven,
+            (0.08, 0.05, 0.08),
+        )?;
+        return Ok((
+            Phase::Prepare,
+            Executor::new(
+                ctx.robot.clone(),
+                vec![
+                    Step::Release {
+                        arm: self.pusher,
+                        keeper: self.holder,
+                    },
+                    Step::Move {
+                        arm: self.pusher,
+                        what: "back-off from the rope",
+                        trajectory: away,
+                        pull: false,
+                    },
+                ],
+                self.hand_max,
+            ),
+        ));
     }
 
     /// `taker` takes the rope over from the holder, mid-way up the loaded rope or else on the
@@ -766,69 +654,6 @@ impl MovingSkill for TumbleAction {
     }
 }
 
-/// Configurations in time: (s, q).
-type Samples = Vec<(f64, Joints)>;
-
-/// A planned push (see `Run::plan_push`).
-struct PlannedPush {
-    plan: TumblePlan,
-    /// The push's pace: the plan's times × this.
-    slow: f64,
-    push: Samples,
-    push_traj: JointTrajectory,
-    profile: Vec<(f64, f64)>,
-}
-
-impl PlannedPush {
-    /// The time (s) of instant `k`.
-    fn time_of(&self, k: usize) -> f64 {
-        k as f64 * self.plan.settings.dt * self.slow
-    }
-
-    /// The push up to instant `k` only.
-    fn cut(mut self, k: usize) -> Result<PlannedPush, String> {
-        let end = self.time_of(k) + 1e-6;
-        self.plan.instants.truncate(k + 1);
-        self.push.retain(|p| p.0 <= end);
-        self.profile.retain(|p| p.0 <= end);
-        self.push_traj = timed(&self.push, 1.0).map_err(|e| format!("the push: {e}"))?;
-        Ok(self)
-    }
-}
-
-/// What the holding arm must follow through a push: the rope profile (time s, rope taken in m)
-/// and the instants the push may stop at with their times — where the rope alone holds the
-/// plate (the plan's hold-only instants: gravity turns it toward the table) and the last.
-struct RopeNeed {
-    profile: Vec<(f64, f64)>,
-    stops: Vec<(usize, f64)>,
-}
-
-impl RopeNeed {
-    fn new(p: &PlannedPush) -> RopeNeed {
-        let last = p.plan.instants.len() - 1;
-        let stops = (1..=last)
-            .filter(|&k| k == last || p.plan.instants[k].rope == RopeAction::HoldOnly)
-            .map(|k| (k, p.time_of(k)))
-            .collect();
-        RopeNeed {
-            profile: p.profile.clone(),
-            stops,
-        }
-    }
-
-    /// The last instant the push may stop at that a holder reaching `reached` of the profile
-    /// gets to.
-    fn stop_within(&self, reached: &[(f64, Joints)]) -> Option<usize> {
-        let t = reached.last()?.0;
-        self.stops
-            .iter()
-            .rev()
-            .find(|s| s.1 <= t + 1e-6)
-            .map(|s| s.0)
-    }
-}
-
 /// A push ready to start once the fingertip is on the face: this stretch's plan, the whole
 /// plan it is part of, both arms' trajectories and the rope the holder takes in (m).
 struct Ready {
@@ -837,118 +662,4 @@ struct Ready {
     push: JointTrajectory,
     rope: JointTrajectory,
     taken: f64,
-}
-
-/// The push timed at the plan's pace, or slowed down (×1.5, ×2, ×3) where that would drive a
-/// joint past its speed limit — near a singularity a small step of the tool is a large one of
-/// the elbow. Tumbling is quasi-static, so a slower push is the same push. Returns the factor,
-/// the retimed samples and the trajectory.
-fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), String> {
-    let mut last = String::new();
-    for slow in [1.0, 1.5, 2.0, 3.0] {
-        let samples: Samples = push.iter().map(|&(t, q)| (t * slow, q)).collect();
-        match timed(&samples, 1.0) {
-            Ok(traj) => return Ok((slow, samples, traj)),
-            Err(e) => last = e,
-        }
-    }
-    Err(format!("{last} even three times slower"))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::support::PlateModel;
-
-    /// The stainless box's push, paced ×2, with the fingertip's samples standing in place (only
-    /// their times matter here).
-    fn stainless_push() -> PlannedPush {
-        let plate = PlateModel::stainless();
-        let site = TumbleSite::hooked_edge_under_pin(Point3::new(0.58, 0.37, 2.5), 1.094, plate.h)
-            .unwrap();
-        let mut planner = TumblePlanner::new(TumbleSettings::default()).unwrap();
-        let plan = planner.plan(&plate, &site, 49f64.to_radians()).unwrap();
-        let slow = 2.0;
-        let end = (plan.instants.len() - 1) as f64 * plan.settings.dt * slow;
-        let push: Samples = (0..=(end * 10.0).round() as usize)
-            .map(|k| (k as f64 * 0.1, [0.0; 6]))
-            .collect();
-        let mut profile = rope_profile(&plan, 4.0, LOOSEN_M);
-        profile.iter_mut().for_each(|p| p.0 *= slow);
-        PlannedPush {
-            push_traj: timed(&push, 1.0).unwrap(),
-            push,
-            profile: resample(&profile, 0.1),
-            slow,
-            plan,
-        }
-    }
-
-    /// The push may stop where the rope alone holds the box — the hold-only instants between
-    /// the com crossing the near edge and the upright pose, those past the tipping tilt — and
-    /// at its end; a holder that follows part of the rope gets to the last such stop it reaches.
-    #[test]
-    fn a_push_stops_only_where_the_rope_alone_holds_the_plate() {
-        let p = stainless_push();
-        let need = RopeNeed::new(&p);
-        let last = p.plan.instants.len() - 1;
-        let tipping = PlateModel::stainless().tipping_tilt();
-        let hold_only: Vec<usize> = (1..last)
-            .filter(|&k| p.plan.instants[k].rope == RopeAction::HoldOnly)
-            .collect();
-        let stops: Vec<usize> = need.stops.iter().map(|s| s.0).collect();
-        assert_eq!(stops[..stops.len() - 1], hold_only[..]);
-        assert_eq!(stops.last(), Some(&last));
-        let tilt = |k: usize| p.plan.instants[k].tilt;
-        assert!(
-            stops.iter().any(|&k| tilt(k) < std::f64::consts::FRAC_PI_2),
-            "{stops:?}"
-        );
-        assert!(
-            stops.iter().any(|&k| tilt(k) > tipping && k < last),
-            "{stops:?}"
-        );
-        for &(k, t) in &need.stops {
-            assert!((t - k as f64 * 2.0).abs() < 1e-9, "instant {k} at {t} s");
-        }
-        let reached = |t: f64| -> Vec<(f64, Joints)> {
-            p.profile
-                .iter()
-                .filter(|s| s.0 <= t)
-                .map(|s| (s.0, [0.0; 6]))
-                .collect()
-        };
-        let first = stops[0];
-        assert_eq!(need.stop_within(&reached(p.time_of(first) - 0.2)), None);
-        assert_eq!(
-            need.stop_within(&reached(p.time_of(first) + 0.05)),
-            Some(first)
-        );
-        assert_eq!(
-            need.stop_within(&reached(p.time_of(stops[1]))),
-            Some(stops[1])
-        );
-        assert_eq!(need.stop_within(&reached(f64::INFINITY)), Some(last));
-        assert_eq!(need.stop_within(&[]), None);
-    }
-
-    /// A push cut at an instant ends there: its plan, the fingertip's samples and the rope all
-    /// end at that instant's time.
-    #[test]
-    fn a_cut_push_ends_at_its_instant() {
-        let p = stainless_push();
-        let k = RopeNeed::new(&p).stops[0].0;
-        let end = p.time_of(k);
-        let whole = p.plan.instants.len();
-        let cut = p.cut(k).unwrap();
-        assert_eq!(cut.plan.instants.len(), k + 1);
-        assert!(k + 1 < whole);
-        for (what, t) in [
-            ("profile", cut.profile.last().unwrap().0),
-            ("push", cut.push.last().unwrap().0),
-            ("trajectory", cut.push_traj.duration_s()),
-        ] {
-            assert!((t - end).abs() < 1e-6, "{what} ends at {t} s, not {end} s");
-        }
-    }
 }

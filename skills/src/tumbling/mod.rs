@@ -8,5 +8,6 @@
 pub mod cartesian;
 pub mod optimiser;
 pub mod push;
+pub mod push_plan;
 pub mod rope_hands;
 pub mod tilt;

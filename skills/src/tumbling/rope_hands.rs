@@ -164,37 +164,8 @@ pub fn take_over(
             let mut held = open_scene.clone();
             held.set_joints(taker, q_grasp);
             held.set_gripper_width(holder, OPEN_WIDTH);
-            let own_side = Vector3::y() * robot.base(holder).translation.y.signum();
-            let to_base = robot.base(holder).translation.vector - h_pose.translation.vector;
-            // Of those that go 50 mm, the first that ends clear of everything by the planner's
-            // edge clearance: an arm left closer has a hard time moving off again.
-            let mut offs = [
-                h_pose.rotation * -Vector3::z(),
-                -Vector3::x(),
-                -Vector3::z(),
-                to_base.normalize(),
-                own_side,
-                Vector3::z(),
-            ]
-            .into_iter()
-            .enumerate()
-            .map(|(k, d)| {
-                (
-                    k,
-                    line_path(&held, holder, &q_holder, &h_pose, &d, 0.10, 0.01),
-                )
-            })
-            .filter(|(_, (_, len))| *len >= 0.05);
-            let first = offs.next();
-            let clear = |(_, (path, _)): &(usize, (Vec<Joints>, f64))| {
-                let end = path.last().expect("q_holder");
-                held.clearance(holder, end).distance >= OFF_CLEARANCE
-            };
-            let off = match first {
-                Some(f) if !clear(&f) => offs.find(clear).or(Some(f)),
-                f => f,
-            };
-            let Some((off_dir, (off, _))) = off else {
+            let off = holder_back_off(&held, holder, &q_holder, &h_pose);
+            let Some((off_dir, off)) = off else {
                 blocked_off += 1;
                 continue;
             };
@@ -275,37 +246,8 @@ pub fn take_over(
         let Ok(away) = timed(&at_speed(&c.off, 0.01, 0.08), 1.0) else {
             continue;
         };
-        let mut steps = Vec::new();
-        if scene.gripper_width(taker) < OPEN_WIDTH - 0.005 {
-            steps.push(Step::Open(taker));
-        }
-        steps.extend([
-            Step::Move {
-                arm: taker,
-                what: "approach to the rope",
-                trajectory: transfer,
-                pull: false,
-            },
-            Step::Move {
-                arm: taker,
-                what: "move onto the rope",
-                trajectory: onto,
-                pull: false,
-            },
-            Step::Close(taker),
-            Step::Settle(0.2),
-            Step::VerifyHold(taker, "after closing on the rope"),
-            Step::Release {
-                arm: holder,
-                keeper: taker,
-            },
-            Step::Move {
-                arm: holder,
-                what: "back-off from the rope",
-                trajectory: away,
-                pull: false,
-            },
-        ]);
+        let opened = scene.gripper_width(taker) >= OPEN_WIDTH - 0.005;
+        let steps = take_over_steps(taker, opened, transfer, onto, away);
         return Ok(TakeOver {
             steps,
             score: c.score,
@@ -314,6 +256,88 @@ pub fn take_over(
     Err(format!(
         "the {taker} arm: no collision-free path to a grasp of the rope at {at}"
     ))
+}
+
+/// The holder's back-off with the taker on the rope, 50–100 mm: back along its approach axis,
+/// else toward the robot, down, and at the edge of its reach toward its base, its own side or up
+/// (the index says which; grasps that need the last three come last). Of those that go 50 mm,
+/// the first that ends clear of everything by the planner's edge clearance: an arm left closer
+/// has a hard time moving off again.
+fn holder_back_off(
+    held: &PlanningScene,
+    holder: ArmId,
+    q_holder: &Joints,
+    h_pose: &Isometry3<f64>,
+) -> Option<(usize, Vec<Joints>)> {
+    let robot = held.robot();
+    let own_side = Vector3::y() * robot.base(holder).translation.y.signum();
+    let to_base = robot.base(holder).translation.vector - h_pose.translation.vector;
+    let mut offs = [
+        h_pose.rotation * -Vector3::z(),
+        -Vector3::x(),
+        -Vector3::z(),
+        to_base.normalize(),
+        own_side,
+        Vector3::z(),
+    ]
+    .into_iter()
+    .enumerate()
+    .map(|(k, d)| (k, line_path(held, holder, q_holder, h_pose, &d, 0.10, 0.01)))
+    .filter(|(_, (_, len))| *len >= 0.05);
+    let first = offs.next();
+    let clear = |(_, (path, _)): &(usize, (Vec<Joints>, f64))| {
+        let end = path.last().expect("q_holder");
+        held.clearance(holder, end).distance >= OFF_CLEARANCE
+    };
+    let off = match first {
+        Some(f) if !clear(&f) => offs.find(clear).or(Some(f)),
+        f => f,
+    };
+    off.map(|(k, (path, _))| (k, path))
+}
+
+/// The steps of a take-over: open if needed, approach, onto the rope, close, verify, then the
+/// holder lets go (only once the taker holds) and backs off.
+fn take_over_steps(
+    taker: ArmId,
+    opened: bool,
+    transfer: hoist_robot::JointTrajectory,
+    onto: hoist_robot::JointTrajectory,
+    away: hoist_robot::JointTrajectory,
+) -> Vec<Step> {
+    let holder = taker.other();
+    let mut steps = Vec::new();
+    if !opened {
+        steps.push(Step::Open(taker));
+    }
+    steps.extend([
+        Step::Move {
+            arm: taker,
+            what: "approach to the rope",
+            trajectory: transfer,
+            pull: false,
+        },
+        Step::Move {
+            arm: taker,
+            what: "move onto the rope",
+            trajectory: onto,
+            pull: false,
+        },
+        Step::Close(taker),
+        Step::Settle(0.2),
+        Step::VerifyHold(taker, "after closing on the rope"),
+        Step::Release {
+            arm: holder,
+            keeper: taker,
+        },
+        Step::Move {
+            arm: holder,
+            what: "back-off from the rope",
+            trajectory: away,
+            pull: false,
+        },
+    ]);
+    steps
 }
 
 /// A stroke of the holding arm along the rope's line: toward the guide sheave (`feed`, paying
