@@ -41,7 +41,7 @@ pub struct TumbleRecord {
     /// Back-end clock at the start and end of the push (s).
     pub start_s: f64,
     pub end_s: f64,
-    /// The plan as the optimiser made it ([`crate::tumbling::optimiser::TumblePlan`] as JSON),
+    /// The plan as the optimiser made it (the optimiser's `TumblePlan` as JSON),
     /// for the trajectory plot next to the report.
     pub plan: serde_json::Value,
     /// The return, once ReturnRope ran.

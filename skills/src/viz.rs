@@ -2,7 +2,7 @@
 //! init-goal pair they chose, the push they planned with its forces — for whoever watches the
 //! run (the root package's rerun recorder, `hoist run --record`).
 //!
-//! The skills call [`Viz`] on [`crate::support::SkillContext::viz`]; with no sink attached
+//! The skills call [`Viz`] on the skill context's `viz`; with no sink attached
 //! every call does nothing, so a run without a recorder pays nothing. Build costly data only
 //! when [`Viz::is_attached`] says someone listens. Everything is in the world frame, SI units;
 //! the sink stamps calls with the back end's time of the tick they happen in.
@@ -60,47 +60,6 @@ pub struct PushStep {
 pub struct PushPlanView {
     pub arm: Option<ArmId>,
     pub steps: Vec<PushStep>,
-}
-
-impl PushPlanView {
-    /// The plan as the plan sink shows it: each instant's pushing point and the rope-held state's
-    /// forces (fingertip F1 there, table F0 at each bottom edge it acts on, rope T at the hook), in
-    /// the world.
-    pub fn from_plan(plan: &crate::tumbling::optimiser::TumblePlan, pusher: ArmId) -> PushPlanView {
-        let site = &plan.site;
-        let arrow = |name: &str, at: Point3<f64>, f: nalgebra::Vector2<f64>| ForceArrow {
-            name: name.into(),
-            at,
-            force: site.dir_to_world(&f),
-        };
-        let steps = plan
-            .instants
-            .iter()
-            .map(|i| {
-                let s = &i.held;
-                let pose = crate::tumbling::optimiser::PlatePose::new(&plan.plate, i.tilt);
-                let edges = [pose.first_edge(), pose.second_edge()];
-                let mut forces = vec![
-                    arrow("F1", i.point_world, s.f1),
-                    arrow("T", site.to_world(&i.hook_plane), s.tension_force()),
-                ];
-                for (k, (edge, f)) in edges.iter().zip(s.f0_edges).enumerate() {
-                    if f.norm() > 0.0 {
-                        forces.push(arrow(&format!("F0_{k}"), site.to_world(edge), f));
-                    }
-                }
-                PushStep {
-                    tilt_deg: i.tilt.to_degrees(),
-                    contact: i.point_world,
-                    forces,
-                }
-            })
-            .collect();
-        PushPlanView {
-            arm: Some(pusher),
-            steps,
-        }
-    }
 }
 
 /// Receives what the planners show. Called from the skill that planned, possibly on a

@@ -8,6 +8,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::records::{PlanningTimes, Quality};
+pub use crate::support::error::SkippedElements;
 
 /// One collision-free arm configuration holding the rope with an annotated grasp.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -51,19 +52,6 @@ impl InitialGrasp {
     pub fn center(&self) -> Point3<f64> {
         Point3::from(self.pose.translation.vector)
     }
-}
-
-/// Why elements above the initial grasp point were not used.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct SkippedElements {
-    /// Invalidated by an earlier failure.
-    pub invalidated: usize,
-    /// Farther from the shoulder than the arm reaches.
-    pub out_of_reach: usize,
-    /// No annotated grasp has a collision-free IK solution.
-    pub no_grasp: usize,
-    /// Below the grip of the other arm (grasping there would leave slack when it lets go).
-    pub below_other_grip: usize,
 }
 
 /// A grasp shared by the initial and the goal element, with the pulling poses at both.

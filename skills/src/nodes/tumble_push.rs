@@ -171,10 +171,7 @@ impl Run {
             self.start_tilt,
         )?;
         if ctx.viz.is_attached() {
-            ctx.viz.push_plan(&crate::viz::PushPlanView::from_plan(
-                &full.plan,
-                self.pusher,
-            ));
+            ctx.viz.push_plan(&full.plan.view(self.pusher));
         }
         let need = RopeNeed::new(&full);
         let holder_q = m.q[self.holder.index()];

@@ -4,7 +4,7 @@
 use hoist_robot::{ArmId, BackendError};
 use thiserror::Error;
 
-use crate::lifting::SkippedElements;
+use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SkillError {
@@ -82,4 +82,17 @@ pub enum SkillError {
     /// The inputs do not fit together.
     #[error("{0}")]
     Input(String),
+}
+
+/// Why elements above the initial grasp point were not used.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct SkippedElements {
+    /// Invalidated by an earlier failure.
+    pub invalidated: usize,
+    /// Farther from the shoulder than the arm reaches.
+    pub out_of_reach: usize,
+    /// No annotated grasp has a collision-free IK solution.
+    pub no_grasp: usize,
+    /// Below the grip of the other arm (grasping there would leave slack when it lets go).
+    pub below_other_grip: usize,
 }

@@ -1,5 +1,5 @@
 //! The plate as the planners know it before it is seen: a rectangle `h × w` in its body frame
-//! `[u, v]` (see [`crate::tumbling::optimiser`]'s docs), with its length, mass, centre of mass,
+//! `[u, v]` (see the tumbling optimiser's docs), with its length, mass, centre of mass,
 //! hook corner and friction coefficients.
 
 use nalgebra::Vector2;

@@ -445,7 +445,7 @@ fn the_plan_sink_sees_every_instant_with_world_forces_that_balance_the_push() {
     use hoist_robot::ArmId;
     use hoist_skills::viz::PushPlanView;
     let plan = base_plan("plywood");
-    let view = PushPlanView::from_plan(plan, ArmId::Left);
+    let view: PushPlanView = plan.view(ArmId::Left);
     assert_eq!(view.arm, Some(ArmId::Left));
     assert_eq!(view.steps.len(), plan.instants.len());
     let pin = plan.site.to_world(&plan.site.pin_plane());

@@ -5,10 +5,13 @@ use serde::{Deserialize, Serialize};
 
 use super::force::ForceState;
 use super::pose::ContactEdge;
+use super::pose::PlatePose;
 use super::settings::TumbleSettings;
 use super::site::TumbleSite;
 use crate::records::{TumbleRecord, TumbleReport, TumbleReportPoint};
 use crate::support::PlateModel;
+use crate::viz::{ForceArrow, PushPlanView, PushStep};
+use hoist_robot::ArmId;
 
 /// What the rope-holding arm does at an instant (paper's hld/lsn sequence).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -162,6 +165,48 @@ impl TumblePlan {
             end_s: 0.0,
             plan: serde_json::to_value(plan).unwrap_or_default(),
             return_rope: None,
+        }
+    }
+}
+
+impl TumblePlan {
+    /// The plan as the plan sink shows it: each instant's pushing point and the rope-held state's
+    /// forces (fingertip F1 there, table F0 at each bottom edge it acts on, rope T at the hook), in
+    /// the world.
+    pub fn view(&self, pusher: ArmId) -> PushPlanView {
+        let plan = self;
+        let site = &plan.site;
+        let arrow = |name: &str, at: Point3<f64>, f: Vector2<f64>| ForceArrow {
+            name: name.into(),
+            at,
+            force: site.dir_to_world(&f),
+        };
+        let steps = plan
+            .instants
+            .iter()
+            .map(|i| {
+                let s = &i.held;
+                let pose = PlatePose::new(&plan.plate, i.tilt);
+                let edges = [pose.first_edge(), pose.second_edge()];
+                let mut forces = vec![
+                    arrow("F1", i.point_world, s.f1),
+                    arrow("T", site.to_world(&i.hook_plane), s.tension_force()),
+                ];
+                for (k, (edge, f)) in edges.iter().zip(s.f0_edges).enumerate() {
+                    if f.norm() > 0.0 {
+                        forces.push(arrow(&format!("F0_{k}"), site.to_world(edge), f));
+                    }
+                }
+                PushStep {
+                    tilt_deg: i.tilt.to_degrees(),
+                    contact: i.point_world,
+                    forces,
+                }
+            })
+            .collect();
+        PushPlanView {
+            arm: Some(pusher),
+            steps,
         }
     }
 }
