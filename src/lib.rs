@@ -2,7 +2,7 @@
 //! skills + plugins — and writes its trace and report; plus the scenario-test runner.
 //!
 //! The behaviour-tree engine, the robot model, the skills and the back ends live in their own
-//! crates; this crate only assembles them. With the `rerun` feature, [`record`] writes a run
+//! crates; this crate only assembles them. With the `rerun` feature, `record` writes a run
 //! as a rerun.io recording (`hoist run --record FILE.rrd`).
 
 pub mod cli;

@@ -19,7 +19,7 @@
 //! | [`viz`] | what the planners show a recorder |
 //!
 //! Skills talk to the world only through [`hoist_robot::Backend`]; they never know whether it
-//! is the simulator or the real robot. [`register`](nodes::register) adds them to a registry; the crate also
+//! is the simulator or the real robot. [`register`] adds them to a registry; the crate also
 //! builds as a plugin library exporting the same registration.
 //!
 //! The planners show their work through [`viz::Viz`] on the skill context

@@ -2,8 +2,8 @@
 //! Tables II–IV, Figs. 8–10 and 12–14), with the paper's numbers beside ours.
 //!
 //! - Table II: every plate × the four weight settings ω; each cell is one or more seeded runs
-//!   of the lifting tree ([`design`]). Table III: the actions of each plate's first ω = [1,1,1]
-//!   run. Table IV: the planning time of each part of a pulling action over the ω = [1,1,1]
+//!   of the lifting tree ([`design`]). Table III: the actions of each plate's first ω = \[1,1,1\]
+//!   run. Table IV: the planning time of each part of a pulling action over the ω = \[1,1,1\]
 //!   runs. Markdown and JSON ([`tables`]); the paper's numbers come from the data file
 //!   `paper_tables.yaml` ([`paper`]).
 //! - Figs. 8–10: the goals every pulling action chose over `figure_runs` runs per weight

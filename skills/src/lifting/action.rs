@@ -379,6 +379,9 @@ type Approaches = BTreeMap<(u16, u8), Result<super::motion::Approach, MotionFail
 
 /// Plan `pair` with shared grasp `g`; the flag says whether the other arm can take the rope over
 /// after the pull (always true for the last pull).
+// Why one function of this length: the candidate's motions are planned in the order they run
+// (cheap pull check, approach, hand-over retreat, pull, Yes² retreat, pull again), each from the
+// scene the previous one leaves; split, every part would take the whole state.
 #[allow(clippy::too_many_arguments)]
 fn plan_candidate(
     inp: &ActionInput<'_>,

@@ -14,7 +14,7 @@ use crate::viz::GoalSample;
 /// `rope` that is not invalidated (`memory`) and whose annotated grasps have collision-free IK
 /// (the plate at `tilt_deg`, the other arm where it is, the scenario's obstacles in the scene),
 /// or the element in the hand when `arm` holds the rope alone — then samples `goal_samples`
-/// goals in the arm's own region ([`GoalRegion::for_arm`]), computes for each f_length =
+/// goals in the arm's own region ([`GoalRegion::for_arm`](crate::lifting::GoalRegion::for_arm)), computes for each f_length =
 /// (l_i − l_min)/(l_max − l_min) with l_i the distance from the guide sheave, f_load = cos θ_i,
 /// f_grasps = n_goal/n_init over shared IK-feasible collision-free grasps, and Q = ω·f with ω =
 /// `weights`, and writes the best `max_pairs` pairs, ranked, to `pairs`. Goal sampling is

@@ -1,6 +1,10 @@
 //! TumblePush — the sliding push (paper §V): plan the optimal push from the
 //! measured tilt, then push with one arm along it while the other holds the rope in s_i and
 //! loosens it in s_i′, taking rope in or paying it out as the hook moves.
+//!
+//! Why this file is longer than a node usually is: the push is a sequence of phases
+//! (hand-overs, approach, push, retreat, and again per stretch) whose hand-offs are the node's
+//! own; what the phases plan is in [`crate::tumbling::push_plan`].
 
 use std::sync::Arc;
 

@@ -1,7 +1,7 @@
 //! Perception for the crane skills: the rope and the plate found in a depth point cloud.
 //!
 //! One folder per thing fitted: [`rope`] (line pieces from the guide sheave down) and [`plate`]
-//! (its largest planar face, refined by its box); [`pca`] and [`ransac`] are what both share.
+//! (its largest planar face, refined by its box); `pca` and `ransac` are what both share.
 //!
 //! Pure algorithms on world-frame points (no back end, no behaviour-tree node): the
 //! DetectRope and DetectPlate skills call [`fit_rope`] and [`fit_plate`] on the cloud from

@@ -110,6 +110,8 @@ struct Candidate {
 /// the pre-grasp pose, straight onto the rope, close, then the holder opens and backs off along
 /// its approach axis. `scene` has both arms where they are and the plate. With `then`, of the
 /// feasible grasps the one it scores highest is tried first.
+// Why one function of this length: the grasp search and its failure counts are one loop whose
+// tallies make the reason; the back-off and the steps are helpers below.
 pub fn take_over(
     scene: &PlanningScene,
     taker: ArmId,

@@ -54,6 +54,10 @@
 //! without a hint. A planar face of clutter inside `region` larger than the plate's visible
 //! one (a box obstacle) wins; curved links do not. Without a region, a room's walls win: give
 //! one ([`Region::plate_sweep`]) wherever more than the table, the plate and the robot is seen.
+//!
+//! Why one file of this length: the stages above share their private types (raw planes, faces,
+//! the face chooser) and tuned constants; split by stage, each part would need the others'
+//! internals.
 
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use rand::RngExt;
@@ -324,6 +328,8 @@ const SAMPLE_DISTANCE: std::ops::RangeInclusive<f64> = 0.03..=0.4;
 ///
 /// Fails with [`PerceptionError`] when the cloud is empty, too few points lie above the table,
 /// no plane has enough inliers, every plane is a side face, or a parameter is out of range.
+// Why one function of this length: the stages run in order, each on the previous one's
+// result, with early exits that name the stage that failed.
 pub fn fit_plate(
     cloud: &[Point3<f64>],
     params: &PlateFitParams,

@@ -1,5 +1,5 @@
-//! The plate in a point cloud: its largest planar face ([`fit`]) refined by its box turning
-//! about the pivot edge ([`model`]).
+//! The plate in a point cloud: its largest planar face ([`fit_plate`]) refined by its box turning
+//! about the pivot edge ([`PlateBox`]).
 
 mod fit;
 mod model;

@@ -55,6 +55,10 @@
 //! lifted 0–60°): top segment's axis 0.28° mean, 0.68° at the 95th percentile, 2° worst (when
 //! the plate hides all but 15 cm of it); top within 7.5 mm of the highest rope point; the
 //! worst element of each rope 5.6 mm mean, 11 mm at the 95th percentile, 15 mm worst.
+//!
+//! Why one file of this length: the numbered stages above share private types (lines, pieces,
+//! runs, prefix moments) and tuned constants; split by stage, each part would need the
+//! others' internals. The types a caller sees are small and at the top.
 
 use nalgebra::{Point3, Unit, Vector3};
 use rand::RngExt;

@@ -24,6 +24,9 @@
 //! no admissible fingertip force can meet (a necessary condition, checked first), and a held
 //! state whose optimum is the loosened one (τ's reduced cost at the loosened optimum is ≥ 0, so
 //! the slack rope satisfies the held problem's KKT conditions).
+//!
+//! Why one file of this length: the QP's column layout, its assembly and the solves that read
+//! the solution back by column are one piece; split, each would have to know the others' slots.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{

@@ -31,8 +31,8 @@
 //!   `(0, 0)` while α < 90°. At α = 90° it stands on its end face, touching the table with both
 //!   bottom edges; past 90° it rotates about the *second* edge `(0, w)`, which reached the
 //!   table at plane point `[-w, 0]` ([`ContactEdge`]).
-//! - **Hook** ([`HookCorner`], paper r_h1/r_h2): `top_left` = `(h, w)`, `top_right` = `(h, 0)`.
-//! - **Centre of mass** ([`ComPosition`], paper r_g1/r_g2): `center` = `(h/2, w/2)`, `quarter`
+//! - **Hook** ([`HookCorner`](crate::support::HookCorner), paper r_h1/r_h2): `top_left` = `(h, w)`, `top_right` = `(h, 0)`.
+//! - **Centre of mass** ([`ComPosition`](crate::support::ComPosition), paper r_g1/r_g2): `center` = `(h/2, w/2)`, `quarter`
 //!   = `(h/4, w/2)`, or a given `(u, v)`.
 //! - **Rope**: the tension T acts at the hook along the line from the hook to the upper pulley
 //!   pin projected into the plane, so its direction changes with the tilt.
