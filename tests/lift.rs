@@ -306,7 +306,7 @@ fn best_goals(arm: ArmId, overrides: &[String], n: usize) -> Vec<nalgebra::Point
     )
     .expect("rope")
     .rope;
-    let m = measure(&ctx).expect("joints");
+    let m = measure(ctx).expect("joints");
     let req = ScoreRequest {
         arm,
         tilt_deg: 0.0,

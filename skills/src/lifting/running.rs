@@ -79,6 +79,9 @@ pub struct Running {
     pub started_s: f64,
 }
 
+/// Why an action could not start, with the memory as the failure left it.
+pub type StartFailure = (SkillError, Option<LiftMemory>);
+
 /// Plan `mode` for `arm` and start it. On a planning failure the initial grasp point is
 /// invalidated in `memory` (paper §IV-D) and the error returned.
 pub fn start(
@@ -87,7 +90,7 @@ pub fn start(
     mode: Mode,
     mut inputs: Inputs,
     seeds: &mut Seeds,
-) -> Result<(Running, Executor), Box<(SkillError, Option<LiftMemory>)>> {
+) -> Result<(Running, Executor), Box<StartFailure>> {
     let m = match measure(&ctx) {
         Ok(m) => m,
         Err(e) => return Err(Box::new((e.into(), None))),

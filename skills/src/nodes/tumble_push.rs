@@ -31,31 +31,6 @@ const MAX_HAND_OVERS: usize = 3;
 /// Most stretches of one push.
 const MAX_SEGMENTS: usize = 4;
 
-/// TumblePush: pushes the plate over from its measured tilt `tilt_deg`. The optimal sliding push
-/// (force problems per instant with clarabel, the sequence by dynamic programming under the
-/// speed and direction constraints, the pushing arm's IK checked lazily) is executed by
-/// `pushing_arm` with the closed gripper's pad tips, while the other arm, holding the rope,
-/// keeps it just taut at every instant (s_i), gives it `15 mm` in each loosened state (s_i′) and
-/// takes rope in or pays it out as the hook moves. If the pushing arm holds the rope, or the
-/// holding arm has no room to take the rope in along its line, the arms first hand the rope
-/// over (the holder lets go only once the taker holds). When the rope the push needs is more than
-/// any grasp can follow (a thick plate pays out more rope than an arm's stroke), the push goes in
-/// stretches: each ends at an instant where the rope alone holds the plate (gravity turns it
-/// toward the table, the plan's hold-only instants), the fingertip backs off, the arms re-grasp
-/// and the rest is planned again from the measured tilt; a stretch ending past the tipping tilt
-/// ends the push.
-///
-/// - RUNNING while the arms move; SUCCESS once the push is done and the fingertip has backed
-///   off: the plate then rests on its far bottom edge, held by the rope. The plan and the
-///   measured forces go to the skill log's `tumble` record.
-/// - FAILURE: no pushing sequence (the planner's reason: too heavy, nothing holds it back, no
-///   reachable point …), no approach, a force above `push_force_max_n` (fingertip) or
-///   `hand_force_max_n` (rope hand), or the rope slipped.
-///
-/// Ports: `tilt_deg` (in), `pushing_arm` (in, default left), `v_max_mm_s`, `gamma_deg`,
-/// `push_force_max_n`, `hand_force_max_n`, `tilt_step_deg`, `face_samples` (in), `end_tilt_deg`
-/// (out: the last planned tilt).
-
 /// What the executor is doing for the push.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Phase {
@@ -130,7 +105,7 @@ pub fn ports() -> Vec<PortDef> {
 }
 
 fn lock(ctx: &SkillContext) -> std::sync::MutexGuard<'_, dyn Backend + 'static> {
-    crate::support::lock_backend(&ctx)
+    crate::support::lock_backend(ctx)
 }
 
 impl Run {
@@ -280,7 +255,7 @@ impl Run {
             Order::AsGiven,
             (0.08, 0.05, 0.08),
         )?;
-        return Ok((
+        Ok((
             Phase::Prepare,
             Executor::new(
                 ctx.robot.clone(),
@@ -298,7 +273,7 @@ impl Run {
                 ],
                 self.hand_max,
             ),
-        ));
+        ))
     }
 
     /// `taker` takes the rope over from the holder, mid-way up the loaded rope or else on the
@@ -534,6 +509,35 @@ impl Run {
 /// TumblePush as a moving skill: plan on start, one executor per phase.
 pub struct TumbleAction(Run);
 
+/// TumblePush: pushes the plate over from its measured tilt `tilt_deg`. The optimal sliding push
+/// (force problems per instant with clarabel, the sequence by dynamic programming under the
+/// speed and direction constraints, the pushing arm's IK checked lazily) is executed by
+/// `pushing_arm` with the closed gripper's pad tips, while the other arm, holding the rope,
+/// keeps it just taut at every instant (s_i), gives it `15 mm` in each loosened state (s_i′) and
+/// takes rope in or pays it out as the hook moves. If the pushing arm holds the rope, or the
+/// holding arm has no room to take the rope in along its line, the arms first hand the rope
+/// over (the holder lets go only once the taker holds). When the rope the push needs is more than
+/// any grasp can follow (a thick plate pays out more rope than an arm's stroke), the push goes in
+/// stretches: each ends at an instant where the rope alone holds the plate (gravity turns it
+/// toward the table, the plan's hold-only instants), the fingertip backs off, the arms re-grasp
+/// and the rest is planned again from the measured tilt; a stretch ending past the tipping tilt
+/// ends the push.
+///
+/// - RUNNING while the arms move; SUCCESS once the push is done and the fingertip has backed
+///   off: the plate then rests on its far bottom edge, held by the rope. The plan and the
+///   measured forces go to the skill log's `tumble` record.
+/// - FAILURE: no pushing sequence (the planner's reason: too heavy, nothing holds it back, no
+///   reachable point …), no approach, a force above `push_force_max_n` (fingertip) or
+///   `hand_force_max_n` (rope hand), or the rope slipped.
+///
+/// Ports: `tilt_deg` (in), `pushing_arm` (in, `hoist::Arm`, default left), `tumble_weights` (in,
+/// default the root's `{@tumble_weights}`), `v_max_mm_s`, `gamma_deg`,
+/// `push_force_max_n`, `hand_force_max_n`, `tilt_step_deg`, `face_samples` (in), `end_tilt_deg`
+/// (out: the last planned tilt).
+///
+/// ```xml
+/// <TumblePush tilt_deg="{@tilt_deg}" pushing_arm="left" v_max_mm_s="{@v_max_mm_s}" gamma_deg="{@gamma_deg}"/>
+/// ```
 pub type TumblePush = Moving<TumbleAction>;
 
 impl MovingSkill for TumbleAction {

@@ -132,7 +132,7 @@ pub fn plan_approach(
     let mut last = String::new();
     for (k, (pre, press_in)) in approaches.iter().enumerate() {
         let config = RrtConfig {
-            seed: seed,
+            seed,
             // An iteration budget, not a time limit: the run stays reproducible.
             max_iterations: if k == 0 { 8000 } else { 4000 },
             ..RrtConfig::default()

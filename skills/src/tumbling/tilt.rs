@@ -6,7 +6,7 @@ use crate::support::SkillContext;
 
 /// The plate's tilt (rad) from one camera frame, `hint` (rad) the expected tilt.
 pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, String> {
-    let cloud = crate::support::lock_backend(&ctx)
+    let cloud = crate::support::lock_backend(ctx)
         .point_cloud()
         .map_err(|e| format!("no camera frame: {e}"))?;
     let k = &ctx.plate;
