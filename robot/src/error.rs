@@ -228,6 +228,18 @@ pub enum PlanError {
     /// The planner was given unusable input.
     #[error("invalid planner input: {0}")]
     InvalidInput(String),
+    /// A timed trajectory would drive a joint past its speed limit.
+    #[error("joint {joint} would move at {speed:.2} rad/s at {at_s:.2} s, above {limit:.2} rad/s")]
+    TooFast {
+        /// The joint, 1 (base) to 6 (wrist 3).
+        joint: usize,
+        /// Its speed there (rad/s, signed).
+        speed: f64,
+        /// The limit (rad/s).
+        limit: f64,
+        /// When (s from the trajectory's start).
+        at_s: f64,
+    },
 }
 
 /// Why a grasp file could not be loaded.

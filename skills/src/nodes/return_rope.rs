@@ -66,28 +66,27 @@ pub fn ports() -> Vec<PortDef> {
 
 impl Run {
     /// Measure, then plan the next round (stroke and hand-over); `Ok(None)` when flat.
-    fn next_round(&mut self) -> Result<Option<Executor>, String> {
+    fn next_round(&mut self) -> Result<Option<Executor>, SkillError> {
         let ctx = self.ctx.clone();
         self.seed = self.seed.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let tilt = measure_tilt(&ctx, self.tilt, self.seed)?;
         self.tilt = tilt;
         self.record.measured_tilts_deg.push(tilt.to_degrees());
-        let m = measure(&ctx).map_err(|e| e.to_string())?;
+        let m = measure(&ctx)?;
         let load = m.force[0].max(m.force[1]);
         if (tilt.to_degrees() - 180.0).abs() <= FLAT_TOLERANCE_DEG && load < UNLOADED_N {
             return Ok(None);
         }
         if self.record.strokes >= self.max_strokes {
-            return Err(format!(
-                "the plate is still at {:.1}° after {} strokes",
-                tilt.to_degrees(),
-                self.record.strokes
-            ));
+            return Err(SkillError::NotLowered {
+                tilt_deg: tilt.to_degrees(),
+                strokes: self.record.strokes,
+            });
         }
         let holder = match (m.holds[0], m.holds[1]) {
             (_, true) => ArmId::Right,
             (true, false) => ArmId::Left,
-            (false, false) => return Err("no gripper holds the rope".into()),
+            (false, false) => return Err(SkillError::NoHolder),
         };
         let guide = ctx.robot.layout().guide_sheave;
         let sc = scene(&ctx, &m, tilt);
@@ -112,7 +111,7 @@ impl Run {
         );
         // The taker grasps the tail below the holder: of the heights that plan, the one that
         // leaves it the longest stroke, so the grasps do not creep down the arms' reach.
-        let mut last = String::new();
+        let mut last = SkillError::NoHolder;
         let mut best: Option<(f64, TakeOver)> = None;
         let then = then_stroke(guide, true, self.hands, holder.other());
         for d in [0.40, 0.35, 0.30, 0.25, 0.20, 0.15] {
@@ -155,9 +154,10 @@ impl Run {
             steps.extend(t.steps);
         }
         if !taken && steps.is_empty() {
-            return Err(format!(
-                "the {holder} arm can move the rope no further toward the guide sheave, and {last}"
-            ));
+            return Err(SkillError::RopeStuck {
+                arm: holder,
+                take_over: Box::new(last),
+            });
         }
         Ok(Some(Executor::new(ctx.robot.clone(), steps, self.hand_max)))
     }
@@ -242,7 +242,7 @@ impl MovingSkill for ReturnAction {
         _done: Executor,
     ) -> Result<Option<Executor>, SkillError> {
         let run = &mut self.0;
-        if let Some(exec) = run.next_round().map_err(SkillError::Input)? {
+        if let Some(exec) = run.next_round()? {
             return Ok(Some(exec));
         }
         run.finish();

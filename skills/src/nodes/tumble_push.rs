@@ -110,21 +110,21 @@ fn lock(ctx: &SkillContext) -> std::sync::MutexGuard<'_, dyn Backend + 'static> 
 
 impl Run {
     /// The holder is whichever arm holds the rope; if both do, the arm that does not push.
-    fn holder_now(&self, m: &Measured) -> Result<ArmId, String> {
+    fn holder_now(&self, m: &Measured) -> Result<ArmId, SkillError> {
         match (
             m.holds[self.pusher.index()],
             m.holds[self.pusher.other().index()],
         ) {
             (_, true) => Ok(self.pusher.other()),
             (true, false) => Ok(self.pusher),
-            (false, false) => Err("no gripper holds the rope".into()),
+            (false, false) => Err(SkillError::NoHolder),
         }
     }
 
     /// Plan from the measured state: hand-overs first if needed, else the approach and the push.
-    fn plan_next(&mut self) -> Result<Planned, String> {
+    fn plan_next(&mut self) -> Result<Planned, SkillError> {
         let ctx = self.ctx.clone();
-        let m = measure(&ctx).map_err(|e| e.to_string())?;
+        let m = measure(&ctx)?;
         self.holder = self.holder_now(&m)?;
         let guide = ctx.robot.layout().guide_sheave;
         let hands = HandSettings {
@@ -188,7 +188,8 @@ impl Run {
             (Some(e), None) => return Err(e),
         };
         let taken = profile.last().map_or(0.0, |p| p.1);
-        let rope_traj = timed(&rope, 1.0).map_err(|e| format!("the rope hand: {e}"))?;
+        let rope_traj =
+            timed(&rope, 1.0).map_err(|e| SkillError::from(e).during("the rope hand"))?;
         let first = push[0].1;
         let press = plan.instants[0].press_direction;
         let (transfer, press_in) = plan_approach(
@@ -206,9 +207,7 @@ impl Run {
             rope: rope_traj,
             taken,
         });
-        lock(&ctx)
-            .gripper(self.pusher, GripperCommand::close())
-            .map_err(|e| e.to_string())?;
+        lock(&ctx).gripper(self.pusher, GripperCommand::close())?;
         Ok((
             Phase::Approach,
             Executor::new(
@@ -238,7 +237,7 @@ impl Run {
         &self,
         sc: &hoist_robot::PlanningScene,
         m: &Measured,
-    ) -> Result<Planned, String> {
+    ) -> Result<Planned, SkillError> {
         let ctx = &self.ctx;
         let pose = ctx.robot.tcp_pose(self.pusher, &m.q[self.pusher.index()]);
         let mut open = sc.clone();
@@ -285,11 +284,9 @@ impl Run {
         taker: ArmId,
         guide: &Point3<f64>,
         hands: &HandSettings,
-    ) -> Result<Planned, String> {
+    ) -> Result<Planned, SkillError> {
         if self.hand_overs >= MAX_HAND_OVERS {
-            return Err(format!(
-                "no arrangement of the arms after {MAX_HAND_OVERS} hand-overs"
-            ));
+            return Err(SkillError::NoArrangement(MAX_HAND_OVERS));
         }
         self.hand_overs += 1;
         let holder = taker.other();
@@ -318,7 +315,7 @@ impl Run {
         // follows it furthest (all of it ends the search).
         let whole = need.map(|n| n.stops.last().map_or(0.0, |s| s.0 as f64));
         let mut best: Option<crate::tumbling::rope_hands::TakeOver> = None;
-        let mut last = String::new();
+        let mut last = SkillError::NoHolder;
         for d in offsets {
             let (point, axis) = if d > 0.0 {
                 (hand + up * d, up)
@@ -342,20 +339,23 @@ impl Run {
                 Phase::Prepare,
                 Executor::new(self.ctx.robot.clone(), t.steps, self.hand_max),
             )),
-            None => Err(format!("hand-over before the push: {last}")),
+            None => Err(last.during("hand-over before the push")),
         }
     }
 
     /// The push of the planned stretch, once the fingertip is on the face: its record opened,
     /// both arms' trajectories handed to the executor as one [`Step::Push`].
-    fn push_phase(&mut self) -> Result<Planned, String> {
+    fn push_phase(&mut self) -> Result<Planned, SkillError> {
         let Ready {
             plan,
             whole,
             push,
             rope,
             taken,
-        } = self.ready.take().ok_or("no push planned")?;
+        } = self
+            .ready
+            .take()
+            .ok_or_else(|| SkillError::Input("no push planned".into()))?;
         let now = lock(&self.ctx).now_s();
         let record = self.record.get_or_insert_with(|| {
             let mut r = whole.record();
@@ -415,9 +415,9 @@ impl Run {
         }
     }
 
-    fn retreat(&mut self) -> Result<Planned, String> {
+    fn retreat(&mut self) -> Result<Planned, SkillError> {
         let ctx = self.ctx.clone();
-        let m = measure(&ctx).map_err(|e| e.to_string())?;
+        let m = measure(&ctx)?;
         let (end_tilt, press) = self
             .stretch
             .map_or((self.start_tilt, Vector3::zeros()), |s| (s.0, s.1));
@@ -440,7 +440,7 @@ impl Run {
             Order::FurthestFirst,
             (0.10, 0.02, 0.05),
         )
-        .map_err(|e| format!("the fingertip cannot back off the plate: {e}"))?;
+        .map_err(|e| e.during("the fingertip cannot back off the plate"))?;
         Ok((
             Phase::Retreat,
             Executor::new(
@@ -466,19 +466,19 @@ impl Run {
 
     /// After a stretch: the next one planned from the measured tilt, or `None` when the push is
     /// done (the last stretch ended past the tipping tilt, or the plate is past it).
-    fn next_stretch(&mut self) -> Result<Option<Planned>, String> {
+    fn next_stretch(&mut self) -> Result<Option<Planned>, SkillError> {
         let Some((end, _, true)) = self.stretch else {
             return Ok(None);
         };
         let stretches = self.record.as_ref().map_or(0, |r| r.segments.len());
         if stretches >= MAX_SEGMENTS {
-            return Err(format!(
-                "the push is not done after {MAX_SEGMENTS} stretches (at {:.1}°)",
-                end.to_degrees()
-            ));
+            return Err(SkillError::PushUnfinished {
+                stretches: MAX_SEGMENTS,
+                tilt_deg: end.to_degrees(),
+            });
         }
         let tilt = measure_tilt(&self.ctx, end, self.seed.wrapping_add(stretches as u64))
-            .map_err(|e| format!("after a stretch of the push: {e}"))?;
+            .map_err(|e| e.during("after a stretch of the push"))?;
         if tilt >= self.ctx.plate.model.tipping_tilt() {
             return Ok(None);
         }
@@ -496,7 +496,7 @@ impl Run {
     }
 
     /// The phase after `done` finished: the next one, or `None` when the push is over.
-    fn after(&mut self, done: Phase) -> Result<Option<Planned>, String> {
+    fn after(&mut self, done: Phase) -> Result<Option<Planned>, SkillError> {
         Ok(Some(match done {
             Phase::Prepare => self.plan_next()?,
             Phase::Approach => self.push_phase()?,
@@ -597,7 +597,7 @@ impl MovingSkill for TumbleAction {
                 run.phase = phase;
                 Ok((TumbleAction(run), exec))
             }
-            Err(e) => Err(t.fail_with(e)),
+            Err(e) => Err(t.fail_with(e.to_string())),
         }
     }
 
@@ -617,7 +617,7 @@ impl MovingSkill for TumbleAction {
         _done: Executor,
     ) -> Result<Option<Executor>, SkillError> {
         let run = &mut self.0;
-        match run.after(run.phase).map_err(SkillError::Input)? {
+        match run.after(run.phase)? {
             Some((phase, exec)) => {
                 run.phase = phase;
                 Ok(Some(exec))

@@ -129,6 +129,8 @@ pub enum Progress {
 }
 
 impl Executor {
+    /// An executor of `steps` that stops them when a hand holding the rope feels more than
+    /// `force_limit_n` (N; `f64::INFINITY`: no hand-force watch).
     pub fn new(robot: std::sync::Arc<Robot>, steps: Vec<Step>, force_limit_n: f64) -> Executor {
         Executor {
             steps,
@@ -183,6 +185,11 @@ impl Executor {
     fn watch_forces(&mut self, be: &mut dyn Backend) -> Result<(), SkillError> {
         if let Some((Step::Push { .. }, _)) = &self.current {
             return self.watch_push(be);
+        }
+        if self.force_limit_n.is_infinite() {
+            // No limit to hold (a plain joint motion): the hands are not read at all, so a
+            // gripper that stops answering does not fail a motion that does not use it.
+            return Ok(());
         }
         for arm in ArmId::BOTH {
             if !be.gripper_state(arm)?.object_detected {

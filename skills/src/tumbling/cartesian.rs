@@ -4,7 +4,11 @@
 
 use hoist_robot::ik::joint_distance_sq;
 use hoist_robot::ur3e::{MAX_JOINT_SPEED, within_limits};
-use hoist_robot::{ArmId, JointTrajectory, Joints, PlanningScene, Robot, TrajectoryPoint};
+use hoist_robot::{
+    ArmId, JointTrajectory, Joints, PlanError, PlanningScene, Robot, TrajectoryPoint,
+};
+
+use crate::support::SkillError;
 use nalgebra::{Isometry3, Translation3, Vector3};
 
 /// The largest joint change (rad) allowed between two samples of a Cartesian path: more means
@@ -87,19 +91,22 @@ pub fn line_path(
 
 /// A trajectory through `samples` (time s from 0, configuration): velocities by central
 /// differences, at rest at both ends. Fails if a joint would pass `speed_scale` of its limit.
-pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTrajectory, String> {
+pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTrajectory, PlanError> {
     if samples.len() < 2 {
-        return Err("a trajectory needs at least two samples".into());
+        return Err(PlanError::InvalidInput(
+            "a trajectory needs at least two samples".into(),
+        ));
     }
-    let too_fast = |t: f64, qd: &Joints| -> Result<(), String> {
+    let too_fast = |t: f64, qd: &Joints| -> Result<(), PlanError> {
         for j in 0..6 {
             let limit = MAX_JOINT_SPEED[j] * speed_scale;
             if qd[j].abs() > limit {
-                return Err(format!(
-                    "joint {} would move at {:.2} rad/s at {t:.2} s, above {limit:.2} rad/s",
-                    j + 1,
-                    qd[j]
-                ));
+                return Err(PlanError::TooFast {
+                    joint: j + 1,
+                    speed: qd[j],
+                    limit,
+                    at_s: t,
+                });
             }
         }
         Ok(())
@@ -117,7 +124,9 @@ pub fn timed(samples: &[(f64, Joints)], speed_scale: f64) -> Result<JointTraject
         };
         too_fast(t, &qd)?;
         if i > 0 && t <= samples[i - 1].0 {
-            return Err(format!("sample times must increase (at {t} s)"));
+            return Err(PlanError::InvalidInput(format!(
+                "sample times must increase (at {t} s)"
+            )));
         }
         points.push(TrajectoryPoint { time_s: t, q, qd });
     }
@@ -171,7 +180,7 @@ pub fn back_off(
     directions: &[Vector3<f64>],
     order: Order,
     (length, min, speed): (f64, f64, f64),
-) -> Result<JointTrajectory, String> {
+) -> Result<JointTrajectory, SkillError> {
     let paths = directions
         .iter()
         .filter(|d| d.norm() > 0.5)
@@ -201,13 +210,16 @@ fn first_timed(
     arm: ArmId,
     min: f64,
     speed: f64,
-) -> Result<JointTrajectory, String> {
-    let mut last = format!("the {arm} hand cannot back off {:.0} mm", min * 1e3);
+) -> Result<JointTrajectory, SkillError> {
+    let mut last = SkillError::NoBackOff {
+        arm,
+        min_mm: min * 1e3,
+    };
     for (path, _) in paths.filter(|p| p.1 >= min) {
         for v in [speed, speed / 3.0] {
             match timed(&at_speed(&path, 0.01, v), 1.0) {
                 Ok(t) => return Ok(t),
-                Err(e) => last = format!("the {arm} hand's back-off: {e}"),
+                Err(reason) => last = SkillError::BackOffTiming { arm, reason },
             }
         }
     }
@@ -250,7 +262,10 @@ mod tests {
         let q = |a: f64| [a, 0.0, 0.0, 0.0, 0.0, 0.0];
         let fast = [(0.0, q(0.0)), (0.1, q(0.0)), (0.2, q(0.5)), (0.3, q(0.5))];
         let err = timed(&fast, 1.0).unwrap_err();
-        assert!(err.starts_with("joint 1 would move at"), "{err}");
+        assert!(
+            err.to_string().starts_with("joint 1 would move at"),
+            "{err}"
+        );
         let slow: Vec<_> = fast.iter().map(|&(t, q)| (3.0 * t, q)).collect();
         assert!(timed(&slow, 1.0).is_ok());
     }

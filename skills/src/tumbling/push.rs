@@ -17,7 +17,7 @@ use nalgebra::{
 };
 
 use super::cartesian::{MAX_SAMPLE_JUMP, ik_near};
-use crate::support::PlateKnowledge;
+use crate::support::{PlateKnowledge, SkillError};
 use crate::tumbling::optimiser::{PlatePose, PushCandidate, RopeAction, TumblePlan};
 
 /// How far the pad tip is commanded into the face (m): it keeps contact in the simulator's
@@ -207,7 +207,7 @@ impl PushReach {
     /// reachable configuration nearest to the previous one (the first nearest to `seed`), and in
     /// between the tool kept in the plate's frame while tilt and face point are interpolated.
     /// Returns `(time s, q)` from the first instant, `dt` apart per instant.
-    pub fn push_samples(&mut self, plan: &TumblePlan) -> Result<Vec<(f64, Joints)>, String> {
+    pub fn push_samples(&mut self, plan: &TumblePlan) -> Result<Vec<(f64, Joints)>, SkillError> {
         let mut keys: Vec<PushPose> = Vec::with_capacity(plan.instants.len());
         let mut prev = self.seed;
         let nearest = |poses: &[PushPose], prev: &Joints| {
@@ -225,10 +225,11 @@ impl PushReach {
             let poses = self
                 .found
                 .get(&(p.step, p.candidate))
-                .ok_or_else(|| format!("instant {} was not checked", p.step))?
+                .ok_or_else(|| SkillError::Input(format!("instant {} was not checked", p.step)))?
                 .clone();
-            let mut best = nearest(&poses, &prev)
-                .ok_or_else(|| format!("no configuration for instant {}", p.step))?;
+            let mut best = nearest(&poses, &prev).ok_or_else(|| {
+                SkillError::Input(format!("no configuration for instant {}", p.step))
+            })?;
             if p.step > 0 && max_change(&best.q, &prev) > MAX_KEY_CHANGE {
                 // The few configurations kept by the check are on another branch: search all.
                 let c = PushCandidate {
@@ -245,14 +246,11 @@ impl PushReach {
                     best = b;
                 }
                 if max_change(&best.q, &prev) > MAX_KEY_CHANGE {
-                    return Err(format!(
-                        "the {} arm would have to change its configuration by {:.2} rad between \
-                         instants {} and {} of the push",
-                        self.arm,
-                        max_change(&best.q, &prev),
-                        p.step - 1,
-                        p.step
-                    ));
+                    return Err(SkillError::PushBranchJump {
+                        arm: self.arm,
+                        change_rad: max_change(&best.q, &prev),
+                        step: p.step,
+                    });
                 }
             }
             prev = best.q;
@@ -312,13 +310,13 @@ impl PushReach {
         for (&(t, q), &tilt) in out.iter().zip(&tilts) {
             self.set_plate(tilt);
             if let Some(c) = self.touch_besides_pads(&q) {
-                return Err(format!(
-                    "the {} arm's {} would touch {:?} {t:.1} s into the push ({:.1}°)",
-                    self.arm,
-                    c.link,
-                    c.other,
-                    tilt.to_degrees()
-                ));
+                return Err(SkillError::PushTouch {
+                    arm: self.arm,
+                    link: c.link.to_string(),
+                    other: format!("{:?}", c.other),
+                    at_s: t,
+                    tilt_deg: tilt.to_degrees(),
+                });
             }
         }
         Ok(out)
@@ -391,27 +389,26 @@ pub fn holder_reach(
     q0: &Joints,
     guide: &Point3<f64>,
     profile: &[(f64, f64)],
-) -> (Vec<(f64, Joints)>, Option<String>) {
+) -> (Vec<(f64, Joints)>, Option<SkillError>) {
     let robot = scene.robot();
     let start = robot.tcp_pose(arm, q0);
     let away = (Point3::from(start.translation.vector) - guide).normalize();
     let mut out = Vec::with_capacity(profile.len());
     let mut prev = *q0;
-    let fails = |s: f64, why: &str| {
-        format!(
-            "the {arm} arm cannot move the rope {:.0} mm {} the guide sheave from its grasp{why}",
-            s.abs() * 1e3,
-            if s >= 0.0 { "away from" } else { "toward" }
-        )
+    let fails = |s: f64, touch: Option<String>| SkillError::RopeOutOfReach {
+        arm,
+        rope_mm: s.abs() * 1e3,
+        away: s >= 0.0,
+        touch,
     };
     for &(t, s) in profile {
         let pose = Translation3::from(away * s) * start;
         let Some(q) = ik_near(robot, arm, &pose, &prev, MAX_SAMPLE_JUMP) else {
-            return (out, Some(fails(s, "")));
+            return (out, Some(fails(s, None)));
         };
         if let Err(c) = scene.check_without_other_arm(arm, &q) {
-            let why = format!(" ({} would touch {:?})", c.link, c.other);
-            return (out, Some(fails(s, &why)));
+            let why = format!("{} would touch {:?}", c.link, c.other);
+            return (out, Some(fails(s, Some(why))));
         }
         out.push((t, q));
         prev = q;

@@ -4,14 +4,15 @@
 //! the fingertip's approach to the first pushing point ([`plan_approach`]).
 
 use hoist_robot::{
-    ArmId, JointTrajectory, Joints, PlanningScene, RrtConfig, rrt_connect, time_parameterize,
+    ArmId, JointTrajectory, Joints, PlanError, PlanningScene, RrtConfig, rrt_connect,
+    time_parameterize,
 };
 use nalgebra::{Translation3, Vector3};
 
 use super::cartesian::{at_speed, ik_free_sorted, line_path, log_no_path, timed};
 use super::optimiser::{RopeAction, TumblePlan, TumblePlanner, TumbleSettings, TumbleSite};
 use super::push::{PushReach, resample, rope_profile};
-use crate::support::{Measured, SkillContext};
+use crate::support::{Measured, SkillContext, SkillError};
 
 /// Rope given in each loosened state s_i′ (m of pulling rope).
 pub const LOOSEN_M: f64 = 0.015;
@@ -32,11 +33,10 @@ pub fn plan_push(
     pusher: ArmId,
     settings: &TumbleSettings,
     start_tilt: f64,
-) -> Result<PlannedPush, String> {
+) -> Result<PlannedPush, SkillError> {
     let k = &ctx.plate;
-    let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)
-        .map_err(|e| e.to_string())?;
-    let mut planner = TumblePlanner::new(settings.clone()).map_err(|e| e.to_string())?;
+    let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)?;
+    let mut planner = TumblePlanner::new(settings.clone())?;
     // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
     let mut attempt = None;
     let clock = std::time::Instant::now();
@@ -44,21 +44,18 @@ pub fn plan_push(
         let mut reach = PushReach::new(sc.clone(), pusher, k.clone(), m.q[pusher.index()]);
         reach.along = along;
         let result = planner.plan_checked(&k.model, &site, start_tilt, |c| reach.check(c));
-        match result.map_err(|e| (e.to_string(), e)) {
+        match result {
             // A push the arm cannot follow in time (near a singularity) tries the next plane.
             Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
                 Ok((slow, push, traj)) => {
                     attempt = Some(Ok((plan, slow, push, traj)));
                     break;
                 }
-                Err(e) => attempt = Some(Err(format!("the push: {e}"))),
+                Err(e) => attempt = Some(Err(e.during("the push"))),
             },
-            Err((text, e)) => {
-                let kinematic = matches!(
-                    e,
-                    crate::tumbling::optimiser::TumbleError::NoSequence { .. }
-                );
-                attempt = Some(Err(format!("tumbling plan: {text}")));
+            Err(e) => {
+                let kinematic = matches!(e, super::optimiser::TumbleError::NoSequence { .. });
+                attempt = Some(Err(SkillError::from(e).during("tumbling plan")));
                 if !kinematic {
                     break;
                 }
@@ -90,7 +87,7 @@ pub fn plan_approach(
     press: &Vector3<f64>,
     q_now: &Joints,
     seed: u64,
-) -> Result<(JointTrajectory, JointTrajectory), String> {
+) -> Result<(JointTrajectory, JointTrajectory), SkillError> {
     // The approach: RRT-Connect to a pose behind the first pushing point, then straight on.
     let tcp = sc.robot().tcp_pose(pusher, first);
     let mut closed = sc.clone();
@@ -122,14 +119,14 @@ pub fn plan_approach(
         }
     }
     if approaches.is_empty() {
-        return Err(format!(
-            "the {} arm cannot reach a pose behind the first pushing point",
-            pusher
-        ));
+        return Err(SkillError::Unreachable {
+            arm: pusher,
+            what: "a pose behind the first pushing point",
+        });
     }
     // RRT-Connect to the first pose behind the face it reaches, the nearest first.
     let mut found = None;
-    let mut last = String::new();
+    let mut last = None;
     for (k, (pre, press_in)) in approaches.iter().enumerate() {
         let config = RrtConfig {
             seed,
@@ -144,13 +141,16 @@ pub fn plan_approach(
             }
             Err(e) => {
                 log_no_path(&closed, pusher, q_now, pre, "TumblePush approach", &e);
-                last = e.to_string();
+                last = Some(e);
             }
         }
     }
-    let (path, press_in) =
-        found.ok_or_else(|| format!("the {} arm: no path to the pushing face: {last}", pusher))?;
-    let transfer = time_parameterize(&path, 0.5).map_err(|e| e.to_string())?;
+    let (path, press_in) = found.ok_or_else(|| SkillError::NoPath {
+        arm: pusher,
+        what: "the pushing face",
+        reason: last.unwrap_or(PlanError::InvalidInput("no approach tried".into())),
+    })?;
+    let transfer = time_parameterize(&path, 0.5)?;
     Ok((transfer, press_in))
 }
 
@@ -174,12 +174,13 @@ impl PlannedPush {
     }
 
     /// The push up to instant `k` only.
-    pub fn cut(mut self, k: usize) -> Result<PlannedPush, String> {
+    pub fn cut(mut self, k: usize) -> Result<PlannedPush, SkillError> {
         let end = self.time_of(k) + 1e-6;
         self.plan.instants.truncate(k + 1);
         self.push.retain(|p| p.0 <= end);
         self.profile.retain(|p| p.0 <= end);
-        self.push_traj = timed(&self.push, 1.0).map_err(|e| format!("the push: {e}"))?;
+        self.push_traj =
+            timed(&self.push, 1.0).map_err(|e| SkillError::from(e).during("the push"))?;
         Ok(self)
     }
 }
@@ -221,8 +222,8 @@ impl RopeNeed {
 /// joint past its speed limit — near a singularity a small step of the tool is a large one of
 /// the elbow. Tumbling is quasi-static, so a slower push is the same push. Returns the factor,
 /// the retimed samples and the trajectory.
-fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), String> {
-    let mut last = String::new();
+fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), SkillError> {
+    let mut last = PlanError::InvalidInput("an empty push".into());
     for slow in [1.0, 1.5, 2.0, 3.0] {
         let samples: Samples = push.iter().map(|&(t, q)| (t * slow, q)).collect();
         match timed(&samples, 1.0) {
@@ -230,7 +231,7 @@ fn slowed(push: &[(f64, Joints)]) -> Result<(f64, Samples, JointTrajectory), Str
             Err(e) => last = e,
         }
     }
-    Err(format!("{last} even three times slower"))
+    Err(SkillError::TooFastSlowed(last))
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use hoist_robot::{ArmId, Joints, PlanningScene, RrtConfig, rrt_connect, time_par
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::cartesian::{at_speed, ik_free_sorted, line_path, log_no_path, timed};
-use crate::support::Step;
+use crate::support::{SkillError, Step};
 
 /// The gripper's opening while it approaches the rope (m).
 pub const OPEN_WIDTH: f64 = 0.085;
@@ -119,7 +119,7 @@ pub fn take_over(
     axis: &Vector3<f64>,
     s: &HandSettings,
     then: Option<Then<'_>>,
-) -> Result<TakeOver, String> {
+) -> Result<TakeOver, SkillError> {
     const MAX_TRIED: usize = 40;
     let holder = taker.other();
     let robot = scene.robot().clone();
@@ -207,16 +207,14 @@ pub fn take_over(
              could not move onto the rope, for {blocked_off} the holder could not back off, \
              {rejected} would not do for what follows"
         );
-        return Err(if tried > MAX_TRIED {
-            format!("the {taker} arm: no approach onto the rope at {at} plans ({MAX_TRIED} tried)")
+        let why = if tried > MAX_TRIED {
+            format!("no approach onto the rope at {at} plans ({MAX_TRIED} tried)")
         } else if rejected > 0 {
-            format!(
-                "the {taker} arm: of the grasps of the rope at {at}, none suits what follows \
-                 ({rejected} tried)"
-            )
+            format!("of the grasps of the rope at {at}, none suits what follows ({rejected} tried)")
         } else {
-            format!("the {taker} arm: no collision-free grasp of the rope at {at}")
-        });
+            format!("no collision-free grasp of the rope at {at}")
+        };
+        return Err(SkillError::RopeHand { arm: taker, why });
     }
     // Stable: among equal scores the approach order above stands.
     candidates.sort_by(|a, b| {
@@ -255,9 +253,10 @@ pub fn take_over(
             score: c.score,
         });
     }
-    Err(format!(
-        "the {taker} arm: no collision-free path to a grasp of the rope at {at}"
-    ))
+    Err(SkillError::RopeHand {
+        arm: taker,
+        why: format!("no collision-free path to a grasp of the rope at {at}"),
+    })
 }
 
 /// The holder's back-off with the taker on the rope, 50–100 mm: back along its approach axis,
@@ -382,15 +381,15 @@ pub fn stroke(
     guide: &Point3<f64>,
     feed: bool,
     s: &HandSettings,
-) -> Result<Stroke, String> {
+) -> Result<Stroke, SkillError> {
     let q0 = *scene.joints(arm);
     let (path, length) = stroke_path(scene, arm, guide, feed, s);
     if length < s.min_stroke {
-        return Err(format!(
-            "the {arm} arm can move the rope only {:.0} mm {} the guide sheave from its grasp",
-            length * 1e3,
-            if feed { "toward" } else { "away from" }
-        ));
+        return Err(SkillError::ShortStroke {
+            arm,
+            length_mm: length * 1e3,
+            toward: feed,
+        });
     }
     let trajectory = timed(&at_speed(&path, 0.01, s.stroke_speed), 1.0)?;
     Ok(Stroke {

@@ -2,13 +2,13 @@
 //! paper's monitoring by vision), with the same fit as DetectPlate.
 
 use crate::perception::{PlateBox, PlateFitParams, Region, fit_plate};
-use crate::support::SkillContext;
+use crate::support::{SkillContext, SkillError};
 
 /// The plate's tilt (rad) from one camera frame, `hint` (rad) the expected tilt.
-pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, String> {
+pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, SkillError> {
     let cloud = crate::support::lock_backend(ctx)
         .point_cloud()
-        .map_err(|e| format!("no camera frame: {e}"))?;
+        .map_err(SkillError::Camera)?;
     let k = &ctx.plate;
     let m = &k.model;
     let params = PlateFitParams {
@@ -25,5 +25,5 @@ pub fn measure_tilt(ctx: &SkillContext, hint: f64, seed: u64) -> Result<f64, Str
     };
     fit_plate(&cloud.points, &params, seed)
         .map(|f| f.tilt)
-        .map_err(|e| format!("no plate found: {e}"))
+        .map_err(SkillError::NoPlate)
 }

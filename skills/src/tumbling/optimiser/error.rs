@@ -129,3 +129,9 @@ fn rejections(rejected: &[(usize, usize)]) -> String {
         steps.join(", ")
     )
 }
+
+impl From<TumbleError> for crate::support::SkillError {
+    fn from(e: TumbleError) -> Self {
+        crate::support::SkillError::Planner(std::sync::Arc::new(e))
+    }
+}
