@@ -3,13 +3,17 @@
 //! then one request line in, one reply line out, until the client leaves, the fake shuts down
 //! or a "drop connection" fault cuts every session opened before it.
 
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::sync::Arc;
 use std::time::Duration;
 
 use crate::fake::accept::{accept, is_timeout};
 use crate::fake::state::Shared;
+
+/// The longest request line the dashboard and the gripper socket take (bytes); a longer one
+/// closes the session (their commands are a few dozen bytes).
+pub const MAX_LINE_BYTES: usize = 4096;
 
 /// The reply to one request line, and whether the server then closes the session.
 pub struct Reply {
@@ -63,11 +67,18 @@ fn session(stream: TcpStream, shared: &Arc<Shared>, greeting: Option<&str>, hand
                 return;
             }
         }
-        match reader.read_line(&mut line) {
-            Ok(0) => return,
+        let room = (MAX_LINE_BYTES + 1).saturating_sub(line.len()) as u64;
+        match reader.by_ref().take(room).read_line(&mut line) {
+            Ok(0) if room > 0 => return,
             Ok(_) => {}
             Err(e) if is_timeout(&e) => continue,
             Err(_) => return,
+        }
+        if line.len() > MAX_LINE_BYTES {
+            let _ = writer.write_all(
+                format!("error: a line longer than {MAX_LINE_BYTES} bytes\n").as_bytes(),
+            );
+            return;
         }
         // A timeout can split a line: keep reading until its newline.
         if !line.ends_with('\n') {

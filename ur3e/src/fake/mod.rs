@@ -14,5 +14,9 @@ mod rtde_server;
 mod script_server;
 pub mod state;
 
+pub use accept::MAX_CLIENTS;
 pub use controller::{FakeController, FakeSettings, FakeView, Ports};
-pub use script_server::ProgramSplitter;
+pub use line_server::MAX_LINE_BYTES;
+pub use program::PROGRAM_STACK_BYTES;
+pub use rtde_server::MAX_UNSENT_BYTES;
+pub use script_server::{MAX_PROGRAM_BYTES, ProgramSplitter};

@@ -346,6 +346,11 @@ impl Machine for Runner {
     }
 }
 
+/// Stack of a program's thread: room for the interpreter at the parser's deepest nesting in
+/// each of the deepest calls (`urscript::parser::MAX_NESTING`, `interpreter::MAX_CALL_DEPTH`);
+/// only what a program uses is ever touched.
+pub const PROGRAM_STACK_BYTES: usize = 256 << 20;
+
 /// Start `program` (named `name`) in its own thread, stopping whatever program runs.
 /// Returns `Err` with the reason if the robot cannot run programs now.
 pub fn start(shared: &Arc<Shared>, name: String, program: Program) -> Result<(), String> {
@@ -369,7 +374,8 @@ pub fn start(shared: &Arc<Shared>, name: String, program: Program) -> Result<(),
     };
     let shared = Arc::clone(shared);
     std::thread::Builder::new()
-        .name(format!("fake-ur-{name}"))
+        .name("fake-ur-program".into())
+        .stack_size(PROGRAM_STACK_BYTES)
         .spawn(move || {
             let mut runner = Runner {
                 shared: Arc::clone(&shared),

@@ -4,8 +4,8 @@
 
 use std::io::Write;
 use std::net::{TcpListener, TcpStream};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use crate::fake::accept::accept;
@@ -148,308 +148,287 @@ struct Session {
     started: bool,
 }
 
+/// Client packages handled per controller cycle: a client that floods the port is served at
+/// this rate rather than starving its own data stream.
+const PACKAGES_PER_CYCLE: usize = 64;
+
+/// Bytes a client may leave unread before the fake drops it (about 1 s of a 500 Hz stream of
+/// every output field): a client that stops reading must not grow the fake's memory.
+pub const MAX_UNSENT_BYTES: usize = 1 << 20;
+
 pub fn serve(listener: TcpListener, shared: Arc<Shared>, version: ControllerVersion) {
     accept(listener, shared, "fake-ur-rtde", move |stream, shared| {
         connection(stream, shared, version)
     });
 }
 
-fn connection(stream: TcpStream, shared: Arc<Shared>, version: ControllerVersion) {
+/// One client, served by this one thread until it leaves: each controller cycle, read what the
+/// client sent (non-blocking) and answer it, then send the cycle's data package if one is due.
+fn connection(mut stream: TcpStream, shared: Arc<Shared>, version: ControllerVersion) {
     let _ = stream.set_nodelay(true);
-    let _ = stream.set_write_timeout(Some(Duration::from_secs(1)));
-    let Ok(writer) = stream.try_clone() else {
+    if stream.set_nonblocking(true).is_err() {
         return;
-    };
-    let writer = Arc::new(Mutex::new(writer));
-    let session = Arc::new(Mutex::new(Session {
+    }
+    let mut session = Session {
         id: CONNECTION_IDS.fetch_add(1, Ordering::Relaxed),
         output: None,
         inputs: Vec::new(),
         started: false,
-    }));
-    let generation = shared.lock().drop_gen;
-    let sender = {
-        let (shared, writer, session) = (
-            Arc::clone(&shared),
-            Arc::clone(&writer),
-            Arc::clone(&session),
-        );
-        std::thread::Builder::new()
-            .name("fake-ur-rtde-send".into())
-            .spawn(move || send_loop(shared, writer, session, generation))
     };
-    read_loop(stream, &shared, &writer, &session, generation, version);
-    // Release this client's input registers and stop its sender.
-    let id = session.lock().map(|s| s.id).unwrap_or(0);
-    {
-        let mut s = shared.lock();
-        s.input_owner.retain(|_, owner| *owner != id);
-    }
-    if let Ok(mut ses) = session.lock() {
-        ses.started = false;
-        ses.output = None;
-    }
-    if let Ok(w) = writer.lock() {
-        let _ = w.shutdown(std::net::Shutdown::Both);
-    }
-    if let Ok(h) = sender {
-        let _ = h.join();
-    }
-}
-
-fn reply(writer: &Mutex<TcpStream>, msg: ServerMessage) -> bool {
-    let bytes = msg.encode();
-    writer
-        .lock()
-        .map(|mut w| w.write_all(&bytes).is_ok())
-        .unwrap_or(false)
-}
-
-fn read_loop(
-    mut stream: TcpStream,
-    shared: &Arc<Shared>,
-    writer: &Mutex<TcpStream>,
-    session: &Mutex<Session>,
-    generation: u64,
-    version: ControllerVersion,
-) {
-    let _ = stream.set_read_timeout(Some(Duration::from_millis(20)));
+    let (generation, mut last_message, mut last_tick) = {
+        let s = shared.lock();
+        (s.drop_gen, s.next_message, s.tick)
+    };
     let mut reader = PackageReader::default();
-    loop {
-        {
-            let s = shared.lock();
-            if s.closes(generation) {
-                return;
-            }
-        }
-        let (k, payload) = match reader.next(&mut stream) {
-            Ok(Some(p)) => p,
-            Ok(None) => continue,
-            Err(_) => return,
-        };
-        let msg = match ClientMessage::decode(k, &payload) {
-            Ok(m) => m,
-            Err(e) => {
-                let text = TextMessage {
-                    message: format!("rejected package: {e}"),
-                    source: "RTDE".into(),
-                    level: MessageLevel::Error,
-                };
-                if !reply(writer, ServerMessage::Text(text)) {
-                    return;
-                }
-                continue;
-            }
-        };
-        // Lock order everywhere: state, then session.
-        let mut st = shared.lock();
-        let Ok(mut ses) = session.lock() else { return };
-        let answer = match msg {
-            ClientMessage::RequestProtocolVersion(v) => {
-                // Only protocol 2's layouts are implemented; refusing 1 is honest.
-                Some(ServerMessage::ProtocolVersion { accepted: v == 2 })
-            }
-            ClientMessage::GetUrcontrolVersion => Some(ServerMessage::UrcontrolVersion(version)),
-            ClientMessage::SetupOutputs {
-                frequency_hz,
-                names,
-            } => {
-                let types: Vec<Option<FieldType>> = names.iter().map(|n| output_type(n)).collect();
-                let ok = types.iter().all(Option::is_some)
-                    && !names.is_empty()
-                    && frequency_hz > 0.0
-                    && frequency_hz <= 500.0;
-                let type_names = types
-                    .iter()
-                    .map(|t| t.map_or("NOT_FOUND", FieldType::name).to_owned())
-                    .collect();
-                if ok && !ses.started {
-                    let period = (1.0 / (frequency_hz * DT)).round().max(1.0) as u64;
-                    ses.output = Some((
-                        Recipe {
-                            id: 1,
-                            names,
-                            types: types.into_iter().flatten().collect(),
-                        },
-                        period,
-                    ));
-                    Some(ServerMessage::SetupOutputs {
-                        recipe_id: 1,
-                        types: type_names,
-                    })
-                } else {
-                    Some(ServerMessage::SetupOutputs {
-                        recipe_id: 0,
-                        types: type_names,
-                    })
-                }
-            }
-            ClientMessage::SetupInputs { names } => {
-                let s = &mut *st;
-                let types: Vec<String> = names
-                    .iter()
-                    .map(|n| match input_type(n) {
-                        None => "NOT_FOUND".to_owned(),
-                        Some(_) if s.input_owner.get(n).is_some_and(|o| *o != ses.id) => {
-                            "IN_USE".to_owned()
-                        }
-                        Some(t) => t.name().to_owned(),
-                    })
-                    .collect();
-                let ok = !names.is_empty()
-                    && types.iter().all(|t| t != "NOT_FOUND" && t != "IN_USE")
-                    && ses.inputs.len() < 255;
-                if ok {
-                    for n in &names {
-                        s.input_owner.insert(n.clone(), ses.id);
-                    }
-                    let id = ses.inputs.len() as u8 + 1;
-                    ses.inputs.push(Recipe {
-                        id,
-                        names,
-                        types: types
-                            .iter()
-                            .filter_map(|t| FieldType::from_name(t).ok())
-                            .collect(),
-                    });
-                    Some(ServerMessage::SetupInputs {
-                        recipe_id: id,
-                        types,
-                    })
-                } else {
-                    Some(ServerMessage::SetupInputs {
-                        recipe_id: 0,
-                        types,
-                    })
-                }
-            }
-            ClientMessage::Start => {
-                let ok = ses.output.is_some() || !ses.inputs.is_empty();
-                ses.started = ok;
-                Some(ServerMessage::Start { accepted: ok })
-            }
-            ClientMessage::Pause => {
-                ses.started = false;
-                Some(ServerMessage::Pause { accepted: true })
-            }
-            ClientMessage::Data { recipe_id, values } => {
-                let recipe = ses.inputs.iter().find(|r| r.id == recipe_id);
-                match recipe.map(|r| (r, r.decode(&values))) {
-                    Some((r, Ok(vals))) => {
-                        for (n, v) in r.names.iter().zip(&vals) {
-                            apply_input(&mut st, n, v);
-                        }
-                        None
-                    }
-                    Some((_, Err(e))) => Some(ServerMessage::Text(TextMessage {
-                        message: format!("input package rejected: {e}"),
-                        source: "RTDE".into(),
-                        level: MessageLevel::Error,
-                    })),
-                    None => Some(ServerMessage::Text(TextMessage {
-                        message: format!("input package for unknown recipe {recipe_id}"),
-                        source: "RTDE".into(),
-                        level: MessageLevel::Error,
-                    })),
-                }
-            }
-            ClientMessage::Text(t) => {
-                st.log(format!(
-                    "rtde client message from {}: {}",
-                    t.source, t.message
-                ));
-                None
-            }
-        };
-        drop(ses);
-        drop(st);
-        if let Some(a) = answer
-            && !reply(writer, a)
-        {
-            return;
-        }
-    }
-}
-
-fn send_loop(
-    shared: Arc<Shared>,
-    writer: Arc<Mutex<TcpStream>>,
-    session: Arc<Mutex<Session>>,
-    generation: u64,
-) {
-    let mut last_message = shared.lock().next_message;
-    let mut s = shared.lock();
-    let mut last_tick = s.tick;
+    let mut unsent: Vec<u8> = Vec::new();
     let mut last_slot = 0;
     loop {
-        s = shared
-            .tick
-            .wait_timeout(s, Duration::from_millis(50))
-            .map(|(g, _)| g)
-            .unwrap_or_else(|e| e.into_inner().0);
-        if s.closes(generation) {
-            return;
+        // Wait for the next controller cycle.
+        let mut s = shared.lock();
+        while s.tick == last_tick && !s.closes(generation) {
+            s = shared
+                .tick
+                .wait_timeout(s, Duration::from_millis(50))
+                .map(|(g, _)| g)
+                .unwrap_or_else(|e| e.into_inner().0);
         }
-        if s.tick == last_tick {
-            continue;
+        if s.closes(generation) {
+            break;
         }
         last_tick = s.tick;
-        let Ok(ses) = session.lock() else { return };
-        if !ses.started {
-            last_message = s.next_message;
-            last_slot = 0;
-            continue;
-        }
-        let mut out: Vec<u8> = Vec::new();
-        let since = last_message;
-        for (seq, m) in s.messages.iter().filter(|(seq, _)| *seq > since) {
-            out.extend(ServerMessage::Text(m.clone()).encode());
-            last_message = *seq;
-        }
-        // One package per output period, even when this thread woke late and missed the
-        // period's first cycle (the controller sends "the most recent data").
-        let slot = ses.output.as_ref().map(|(_, p)| s.tick / p);
-        if let (Some((recipe, period)), Some(slot)) = (&ses.output, slot)
-            && !s.rtde_frozen
-            && slot > last_slot
-        {
-            last_slot = slot;
-            // A package sent late (this thread woke after the period's first cycle) still
-            // carries the period's controller time, as a real controller's would: clients rely
-            // on timestamps exactly one period apart.
-            let slot_time_s = (slot * period) as f64 * DT;
-            let values: Vec<Value> = recipe
-                .names
-                .iter()
-                .zip(&recipe.types)
-                .map(|(n, t)| match n.as_str() {
-                    "timestamp" => Value::Double(slot_time_s),
-                    _ => output_value(n, *t, &s),
-                })
-                .collect();
-            if let Ok(bytes) = recipe.encode(&values) {
-                out.extend(
-                    ServerMessage::Data {
-                        recipe_id: recipe.id,
-                        values: bytes,
+        drop(s);
+        let mut open = true;
+        for _ in 0..PACKAGES_PER_CYCLE {
+            match reader.next(&mut stream) {
+                Ok(Some((kind, payload))) => {
+                    if let Some(answer) = handle(kind, &payload, &shared, &mut session, version) {
+                        unsent.extend(answer.encode());
                     }
-                    .encode(),
-                );
+                }
+                Ok(None) => break,
+                Err(_) => {
+                    open = false;
+                    break;
+                }
             }
         }
-        drop(ses);
-        if out.is_empty() {
-            continue;
+        if !open {
+            break;
         }
-        // Write outside the state lock: a slow client must not stall the controller.
+        let s = shared.lock();
+        if session.started {
+            stream_cycle(&s, &session, &mut last_message, &mut last_slot, &mut unsent);
+        } else {
+            last_message = s.next_message;
+            last_slot = 0;
+        }
         drop(s);
-        let ok = writer
-            .lock()
-            .map(|mut w| w.write_all(&out).is_ok())
-            .unwrap_or(false);
-        if !ok {
-            return;
+        if !flush(&mut stream, &mut unsent) || unsent.len() > MAX_UNSENT_BYTES {
+            break;
         }
-        s = shared.lock();
+    }
+    // Release this client's input registers.
+    shared
+        .lock()
+        .input_owner
+        .retain(|_, owner| *owner != session.id);
+    let _ = stream.shutdown(std::net::Shutdown::Both);
+}
+
+/// Write what the socket takes now; false if the client is gone.
+fn flush(stream: &mut TcpStream, unsent: &mut Vec<u8>) -> bool {
+    while !unsent.is_empty() {
+        match stream.write(unsent) {
+            Ok(0) => return false,
+            Ok(n) => {
+                unsent.drain(..n);
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => return true,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => return false,
+        }
+    }
+    true
+}
+
+/// The answer to one client package (none for input data and text).
+fn handle(
+    kind: u8,
+    payload: &[u8],
+    shared: &Shared,
+    ses: &mut Session,
+    version: ControllerVersion,
+) -> Option<ServerMessage> {
+    let msg = match ClientMessage::decode(kind, payload) {
+        Ok(m) => m,
+        Err(e) => {
+            return Some(ServerMessage::Text(TextMessage {
+                message: format!("rejected package: {e}"),
+                source: "RTDE".into(),
+                level: MessageLevel::Error,
+            }));
+        }
+    };
+    let mut st = shared.lock();
+    match msg {
+        ClientMessage::RequestProtocolVersion(v) => {
+            // Only protocol 2's layouts are implemented; refusing 1 is honest.
+            Some(ServerMessage::ProtocolVersion { accepted: v == 2 })
+        }
+        ClientMessage::GetUrcontrolVersion => Some(ServerMessage::UrcontrolVersion(version)),
+        ClientMessage::SetupOutputs {
+            frequency_hz,
+            names,
+        } => {
+            let types: Vec<Option<FieldType>> = names.iter().map(|n| output_type(n)).collect();
+            let ok = types.iter().all(Option::is_some)
+                && !names.is_empty()
+                && frequency_hz > 0.0
+                && frequency_hz <= 500.0;
+            let type_names = types
+                .iter()
+                .map(|t| t.map_or("NOT_FOUND", FieldType::name).to_owned())
+                .collect();
+            if ok && !ses.started {
+                let period = (1.0 / (frequency_hz * DT)).round().max(1.0) as u64;
+                ses.output = Some((
+                    Recipe {
+                        id: 1,
+                        names,
+                        types: types.into_iter().flatten().collect(),
+                    },
+                    period,
+                ));
+                Some(ServerMessage::SetupOutputs {
+                    recipe_id: 1,
+                    types: type_names,
+                })
+            } else {
+                Some(ServerMessage::SetupOutputs {
+                    recipe_id: 0,
+                    types: type_names,
+                })
+            }
+        }
+        ClientMessage::SetupInputs { names } => {
+            let s = &mut *st;
+            let types: Vec<String> = names
+                .iter()
+                .map(|n| match input_type(n) {
+                    None => "NOT_FOUND".to_owned(),
+                    Some(_) if s.input_owner.get(n).is_some_and(|o| *o != ses.id) => {
+                        "IN_USE".to_owned()
+                    }
+                    Some(t) => t.name().to_owned(),
+                })
+                .collect();
+            let ok = !names.is_empty()
+                && types.iter().all(|t| t != "NOT_FOUND" && t != "IN_USE")
+                && ses.inputs.len() < 255;
+            if ok {
+                for n in &names {
+                    s.input_owner.insert(n.clone(), ses.id);
+                }
+                let id = ses.inputs.len() as u8 + 1;
+                ses.inputs.push(Recipe {
+                    id,
+                    names,
+                    types: types
+                        .iter()
+                        .filter_map(|t| FieldType::from_name(t).ok())
+                        .collect(),
+                });
+                Some(ServerMessage::SetupInputs {
+                    recipe_id: id,
+                    types,
+                })
+            } else {
+                Some(ServerMessage::SetupInputs {
+                    recipe_id: 0,
+                    types,
+                })
+            }
+        }
+        ClientMessage::Start => {
+            let ok = ses.output.is_some() || !ses.inputs.is_empty();
+            ses.started = ok;
+            Some(ServerMessage::Start { accepted: ok })
+        }
+        ClientMessage::Pause => {
+            ses.started = false;
+            Some(ServerMessage::Pause { accepted: true })
+        }
+        ClientMessage::Data { recipe_id, values } => {
+            let recipe = ses.inputs.iter().find(|r| r.id == recipe_id);
+            match recipe.map(|r| (r, r.decode(&values))) {
+                Some((r, Ok(vals))) => {
+                    for (n, v) in r.names.iter().zip(&vals) {
+                        apply_input(&mut st, n, v);
+                    }
+                    None
+                }
+                Some((_, Err(e))) => Some(ServerMessage::Text(TextMessage {
+                    message: format!("input package rejected: {e}"),
+                    source: "RTDE".into(),
+                    level: MessageLevel::Error,
+                })),
+                None => Some(ServerMessage::Text(TextMessage {
+                    message: format!("input package for unknown recipe {recipe_id}"),
+                    source: "RTDE".into(),
+                    level: MessageLevel::Error,
+                })),
+            }
+        }
+        ClientMessage::Text(t) => {
+            st.log(format!(
+                "rtde client message from {}: {}",
+                t.source, t.message
+            ));
+            None
+        }
+    }
+}
+
+/// This cycle's output for a started client: the controller's new text messages, and one data
+/// package per output period (a late cycle still carries its period's controller time, as a
+/// real controller's would: clients rely on timestamps exactly one period apart).
+fn stream_cycle(
+    s: &State,
+    ses: &Session,
+    last_message: &mut u64,
+    last_slot: &mut u64,
+    out: &mut Vec<u8>,
+) {
+    let since = *last_message;
+    for (seq, m) in s.messages.iter().filter(|(seq, _)| *seq > since) {
+        out.extend(ServerMessage::Text(m.clone()).encode());
+        *last_message = *seq;
+    }
+    let Some((recipe, period)) = &ses.output else {
+        return;
+    };
+    let slot = s.tick / period;
+    if s.rtde_frozen || slot <= *last_slot {
+        return;
+    }
+    *last_slot = slot;
+    let slot_time_s = (slot * period) as f64 * DT;
+    let values: Vec<Value> = recipe
+        .names
+        .iter()
+        .zip(&recipe.types)
+        .map(|(n, t)| match n.as_str() {
+            "timestamp" => Value::Double(slot_time_s),
+            _ => output_value(n, *t, s),
+        })
+        .collect();
+    if let Ok(bytes) = recipe.encode(&values) {
+        out.extend(
+            ServerMessage::Data {
+                recipe_id: recipe.id,
+                values: bytes,
+            }
+            .encode(),
+        );
     }
 }

@@ -15,6 +15,23 @@ use crate::rtde::{RobotMode, RuntimeState, SafetyMode, TextMessage};
 /// Control period of an e-Series controller (s).
 pub const DT: f64 = 0.002;
 
+/// The longest log entry or text message the fake keeps (bytes): texts quote clients (a
+/// program's name, an RTDE client's message), and the log keeps 1000 of them.
+pub const MAX_TEXT_BYTES: usize = 1024;
+
+/// `text` cut to [`MAX_TEXT_BYTES`] at a character boundary, marked with `…`.
+fn clip(mut text: String) -> String {
+    if text.len() > MAX_TEXT_BYTES {
+        let mut cut = MAX_TEXT_BYTES;
+        while !text.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        text.truncate(cut);
+        text.push('…');
+    }
+    text
+}
+
 /// UR3e joint speed limits (rad/s): 180°/s for base, shoulder, elbow; 360°/s for the wrists.
 pub const UR3E_SPEED_LIMITS: Joints = hoist_robot::ur3e::MAX_JOINT_SPEED;
 
@@ -325,7 +342,7 @@ impl State {
     }
 
     pub fn log(&mut self, text: impl Into<String>) {
-        let text = text.into();
+        let text = clip(text.into());
         tracing::info!(target: "hoist_ur3e::fake", "{text}");
         self.log.push(LogEntry {
             time_s: self.time_s,
@@ -338,7 +355,7 @@ impl State {
 
     /// Queue a text message for RTDE clients (and the log).
     pub fn message(&mut self, level: crate::rtde::MessageLevel, text: impl Into<String>) {
-        let text = text.into();
+        let text = clip(text.into());
         self.log(text.clone());
         self.next_message += 1;
         self.messages.push((

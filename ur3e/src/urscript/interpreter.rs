@@ -72,6 +72,30 @@ impl Value {
         }
     }
 
+    /// About how many bytes the value holds (strings by length, 16 per item).
+    pub fn weight(&self) -> usize {
+        match self {
+            Value::Str(s) => 16 + s.len(),
+            Value::List(items) => 16 + items.iter().map(Value::weight).sum::<usize>(),
+            _ => 16,
+        }
+    }
+
+    /// `self`, or a runtime error if it weighs more than [`MAX_VALUE_BYTES`].
+    fn bounded(self, line: usize) -> Result<Value, ScriptError> {
+        if self.weight() > MAX_VALUE_BYTES {
+            return runtime(
+                line,
+                format!(
+                    "a {} of about {} bytes is larger than {MAX_VALUE_BYTES}",
+                    self.type_name(),
+                    self.weight()
+                ),
+            );
+        }
+        Ok(self)
+    }
+
     /// Text as `textmsg` prints it.
     pub fn display(&self) -> String {
         match self {
@@ -227,7 +251,7 @@ impl<'m, M: Machine> Interpreter<'m, M> {
             } => {
                 let v = self.eval(value)?;
                 match index {
-                    None => self.assign(name, v, *scope),
+                    None => self.assign(name, v, *scope, *line)?,
                     Some(i) => {
                         let i = self.eval(i)?;
                         let Some(slot) = self.lookup_mut(name) else {
@@ -240,7 +264,20 @@ impl<'m, M: Machine> Interpreter<'m, M> {
                             }
                         };
                         match slot {
-                            Value::List(items) if i < items.len() => items[i] = v,
+                            Value::List(items) if i < items.len() => {
+                                let old = std::mem::replace(&mut items[i], v);
+                                if slot.weight() > MAX_VALUE_BYTES {
+                                    if let Value::List(items) = slot {
+                                        items[i] = old;
+                                    }
+                                    return runtime(
+                                        *line,
+                                        format!(
+                                            "{name} would be larger than {MAX_VALUE_BYTES} bytes"
+                                        ),
+                                    );
+                                }
+                            }
                             Value::Pose(p) if i < 6 => {
                                 p[i] = v.as_f64().ok_or(ScriptError::Runtime {
                                     line: *line,
@@ -293,7 +330,21 @@ impl<'m, M: Machine> Interpreter<'m, M> {
         }
     }
 
-    fn assign(&mut self, name: &str, v: Value, scope: Scope) {
+    fn assign(
+        &mut self,
+        name: &str,
+        v: Value,
+        scope: Scope,
+        line: usize,
+    ) -> Result<(), ScriptError> {
+        let exists = match scope {
+            Scope::Global => self.globals.contains_key(name),
+            Scope::Local => self.frames.last().is_some_and(|f| f.contains_key(name)),
+            Scope::Auto => self.lookup(name).is_some(),
+        };
+        if !exists {
+            self.new_variable(line)?;
+        }
         match scope {
             Scope::Global => {
                 self.globals.insert(name.to_owned(), v);
@@ -313,6 +364,16 @@ impl<'m, M: Machine> Interpreter<'m, M> {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// Count one more variable, refused past [`MAX_VARIABLES`].
+    fn new_variable(&mut self, line: usize) -> Result<(), ScriptError> {
+        let held = self.globals.len() + self.frames.iter().map(HashMap::len).sum::<usize>();
+        if held >= MAX_VARIABLES {
+            return runtime(line, format!("more than {MAX_VARIABLES} variables"));
+        }
+        Ok(())
     }
 
     fn lookup_mut(&mut self, name: &str) -> Option<&mut Value> {
@@ -346,8 +407,11 @@ impl<'m, M: Machine> Interpreter<'m, M> {
                 ),
             );
         }
-        if self.depth > 64 {
-            return runtime(line, "recursion too deep");
+        if self.depth >= MAX_CALL_DEPTH {
+            return runtime(
+                line,
+                format!("functions call each other deeper than {MAX_CALL_DEPTH} levels"),
+            );
         }
         let mut frame = HashMap::new();
         for (i, (p, default)) in f.params.iter().enumerate() {
@@ -359,6 +423,9 @@ impl<'m, M: Machine> Interpreter<'m, M> {
                 }
             };
             frame.insert(p.clone(), v);
+        }
+        if !frame.is_empty() {
+            self.new_variable(line)?;
         }
         self.frames.push(frame);
         self.depth += 1;
@@ -387,7 +454,8 @@ impl<'m, M: Machine> Interpreter<'m, M> {
                     .iter()
                     .map(|i| self.eval(i))
                     .collect::<Result<_, _>>()?,
-            ),
+            )
+            .bounded(0)?,
             Expr::Pose(items) => {
                 if items.len() != 6 {
                     return runtime(0, format!("a pose has 6 elements, not {}", items.len()));
@@ -426,13 +494,15 @@ impl<'m, M: Machine> Interpreter<'m, M> {
             Expr::Unary(op, x) => {
                 let v = self.eval(x)?;
                 match (*op, v) {
-                    ("-", Value::Int(i)) => Value::Int(-i),
+                    ("-", Value::Int(i)) => Value::Int(i.checked_neg().ok_or_else(overflow)?),
                     ("-", Value::Float(f)) => Value::Float(-f),
                     ("-", Value::List(items)) => Value::List(
                         items
                             .into_iter()
                             .map(|v| match v {
-                                Value::Int(i) => Ok(Value::Int(-i)),
+                                Value::Int(i) => {
+                                    i.checked_neg().map(Value::Int).ok_or_else(overflow)
+                                }
                                 Value::Float(f) => Ok(Value::Float(-f)),
                                 o => runtime(0, format!("cannot negate a {}", o.type_name())),
                             })
@@ -540,11 +610,42 @@ fn expr_line(e: &Expr) -> usize {
     }
 }
 
+/// The largest string or list a program may build (bytes, [`Value::weight`]): `s = s + s` or
+/// `a[0] = a` in a loop must end in an error, not in the fake's memory running out.
+pub const MAX_VALUE_BYTES: usize = 65_536;
+
+/// The most variables a program may hold at once (globals and every frame's locals); with
+/// [`MAX_VALUE_BYTES`] this bounds a program's memory.
+pub const MAX_VARIABLES: usize = 4096;
+
+/// The deepest a program's functions may call each other (with [`crate::urscript::parser::MAX_NESTING`]
+/// this bounds the interpreter's stack; the fake runs programs on a thread sized for both).
+pub const MAX_CALL_DEPTH: usize = 64;
+
+fn overflow() -> ScriptError {
+    ScriptError::Runtime {
+        line: 0,
+        reason: "integer overflow".into(),
+    }
+}
+
 fn binary(op: &str, a: Value, b: Value) -> Result<Value, ScriptError> {
     use Value::*;
     let num = |v: &Value| v.as_f64();
     Ok(match (op, &a, &b) {
-        ("+", Str(x), y) => Str(format!("{x}{}", y.display())),
+        ("+", Str(x), y) => {
+            let more = y.weight();
+            if x.len() + more > MAX_VALUE_BYTES {
+                return runtime(
+                    0,
+                    format!(
+                        "a string of about {} bytes is larger than {MAX_VALUE_BYTES}",
+                        x.len() + more
+                    ),
+                );
+            }
+            Str(format!("{x}{}", y.display()))
+        }
         ("+", Pose(x), Pose(y)) => Pose(std::array::from_fn(|i| x[i] + y[i])),
         ("-", Pose(x), Pose(y)) => Pose(std::array::from_fn(|i| x[i] - y[i])),
         ("+" | "-", List(x), List(y)) if x.len() == y.len() => List(
@@ -559,14 +660,14 @@ fn binary(op: &str, a: Value, b: Value) -> Result<Value, ScriptError> {
                 .collect::<Result<_, _>>()?,
         ),
         (_, Int(x), Int(y)) => match op {
-            "+" => Int(x + y),
-            "-" => Int(x - y),
-            "*" => Int(x * y),
+            "+" => Int(x.checked_add(*y).ok_or_else(overflow)?),
+            "-" => Int(x.checked_sub(*y).ok_or_else(overflow)?),
+            "*" => Int(x.checked_mul(*y).ok_or_else(overflow)?),
             // URScript: int / int is a float division.
             "/" if *y == 0 => return runtime(0, "division by zero"),
             "/" => Float(*x as f64 / *y as f64),
             "%" if *y == 0 => return runtime(0, "division by zero"),
-            "%" => Int(x.rem_euclid(*y)),
+            "%" => Int(x.checked_rem_euclid(*y).ok_or_else(overflow)?),
             "==" => Bool(x == y),
             "!=" => Bool(x != y),
             "<" => Bool(x < y),

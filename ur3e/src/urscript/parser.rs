@@ -78,12 +78,21 @@ pub struct Program {
 struct Parser {
     toks: Vec<Spanned>,
     at: usize,
+    /// Blocks, brackets and operators open at this point: bounds the syntax tree's depth (and
+    /// so the interpreter's recursion) by [`MAX_NESTING`].
+    nesting: usize,
 }
+
+/// The deepest a program may nest blocks, brackets and chained operators (a chain of `n`
+/// operators counts `n`): the parser and the interpreter recurse once per level, and a program
+/// from a client must not overflow their stacks. hoist's own programs nest at most 8.
+pub const MAX_NESTING: usize = 64;
 
 pub fn parse(src: &str) -> Result<Program, ScriptError> {
     let mut p = Parser {
         toks: lex(src)?,
         at: 0,
+        nesting: 0,
     };
     let body = p.block(&[])?;
     if let Some(t) = p.toks.get(p.at) {
@@ -148,6 +157,28 @@ impl Parser {
         }
     }
 
+    /// One level deeper; refused past [`MAX_NESTING`].
+    fn deeper(&mut self) -> Result<(), ScriptError> {
+        self.nesting += 1;
+        if self.nesting > MAX_NESTING {
+            return self.err(format!(
+                "nested deeper than {MAX_NESTING} levels (blocks, brackets and chained operators)"
+            ));
+        }
+        Ok(())
+    }
+
+    /// `f` one level deeper.
+    fn nested<T>(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> Result<T, ScriptError>,
+    ) -> Result<T, ScriptError> {
+        self.deeper()?;
+        let r = f(self);
+        self.nesting -= 1;
+        r
+    }
+
     fn ident(&mut self) -> Result<String, ScriptError> {
         match self.next() {
             Some(Token::Ident(s)) => Ok(s),
@@ -160,6 +191,10 @@ impl Parser {
 
     /// Statements until one of `stops` (a keyword, not consumed) or the end of input.
     fn block(&mut self, stops: &[&str]) -> Result<Vec<Stmt>, ScriptError> {
+        self.nested(|p| p.block_items(stops))
+    }
+
+    fn block_items(&mut self, stops: &[&str]) -> Result<Vec<Stmt>, ScriptError> {
         let mut out = Vec::new();
         loop {
             match self.peek() {
@@ -345,31 +380,40 @@ impl Parser {
     }
 
     fn expr(&mut self) -> Result<Expr, ScriptError> {
-        self.or()
+        self.nested(Self::or)
     }
 
+    // In an operator chain each operand is parsed one level deeper than the one before, so
+    // the left-deep tree of `a + b + c + ...` stays within MAX_NESTING.
     fn or(&mut self) -> Result<Expr, ScriptError> {
+        let base = self.nesting;
         let mut l = self.and()?;
         while self.is_word("or") {
             self.at += 1;
+            self.deeper()?;
             l = Expr::Binary("or", Box::new(l), Box::new(self.and()?));
         }
+        self.nesting = base;
         Ok(l)
     }
 
     fn and(&mut self) -> Result<Expr, ScriptError> {
+        let base = self.nesting;
         let mut l = self.not()?;
         while self.is_word("and") {
             self.at += 1;
+            self.deeper()?;
             l = Expr::Binary("and", Box::new(l), Box::new(self.not()?));
         }
+        self.nesting = base;
         Ok(l)
     }
 
     fn not(&mut self) -> Result<Expr, ScriptError> {
         if self.is_word("not") {
             self.at += 1;
-            return Ok(Expr::Unary("not", Box::new(self.not()?)));
+            let e = self.nested(Self::not)?;
+            return Ok(Expr::Unary("not", Box::new(e)));
         }
         self.comparison()
     }
@@ -387,6 +431,7 @@ impl Parser {
     }
 
     fn sum(&mut self) -> Result<Expr, ScriptError> {
+        let base = self.nesting;
         let mut l = self.product()?;
         loop {
             let op = if self.is_sym("+") {
@@ -394,14 +439,17 @@ impl Parser {
             } else if self.is_sym("-") {
                 "-"
             } else {
+                self.nesting = base;
                 return Ok(l);
             };
             self.at += 1;
+            self.deeper()?;
             l = Expr::Binary(op, Box::new(l), Box::new(self.product()?));
         }
     }
 
     fn product(&mut self) -> Result<Expr, ScriptError> {
+        let base = self.nesting;
         let mut l = self.unary()?;
         loop {
             let op = if self.is_sym("*") {
@@ -411,9 +459,11 @@ impl Parser {
             } else if self.is_sym("%") {
                 "%"
             } else {
+                self.nesting = base;
                 return Ok(l);
             };
             self.at += 1;
+            self.deeper()?;
             l = Expr::Binary(op, Box::new(l), Box::new(self.unary()?));
         }
     }
@@ -421,23 +471,27 @@ impl Parser {
     fn unary(&mut self) -> Result<Expr, ScriptError> {
         if self.is_sym("-") {
             self.at += 1;
-            return Ok(Expr::Unary("-", Box::new(self.unary()?)));
+            let e = self.nested(Self::unary)?;
+            return Ok(Expr::Unary("-", Box::new(e)));
         }
         if self.is_sym("+") {
             self.at += 1;
-            return self.unary();
+            return self.nested(Self::unary);
         }
         self.postfix()
     }
 
     fn postfix(&mut self) -> Result<Expr, ScriptError> {
+        let base = self.nesting;
         let mut e = self.atom()?;
         while self.is_sym("[") {
             self.at += 1;
+            self.deeper()?;
             let i = self.expr()?;
             self.expect_sym("]")?;
             e = Expr::Index(Box::new(e), Box::new(i));
         }
+        self.nesting = base;
         Ok(e)
     }
 

@@ -3,5 +3,7 @@
 
 mod common;
 mod faults;
+mod hostile_scripts;
+mod long_lines;
 mod motion;
 mod protocols;
