@@ -1,15 +1,16 @@
 //! Scenario files (SPEC §7): the world, planner settings, faults and expectations of a run,
-//! in YAML with mm, deg, kg, N and s. Loading is strict and in two stages: [`file`](mod@file) parses the
-//! document with serde-saphyr (syntax errors, wrong types, unknown and missing keys, with
-//! line:column), `--set` overrides are applied to the parsed document ([`overrides`]), then
-//! [`validate`] range-checks every value — reporting all problems at once, each with its key path
-//! and position ([`locate`]) — and converts to SI: the simulator's [`SimConfig`] and the
-//! planner's [`PlannerSettings`]. It never panics on bad input; the CLI exits 2 on a
-//! [`ScenarioError`].
+//! in YAML with mm, deg, kg, N and s. Loading is strict and in two stages, and reports every
+//! problem of both at once, each `FILE:LINE:COL: key: message`: hoist-config reads the
+//! document into [`file`](mod@file)'s types (syntax, wrong types, missing keys, unknown keys
+//! with "did you mean", NaN and infinities), with `--set KEY=VALUE` values put into the document
+//! first (their problems name the `--set`); then [`validate`] checks every value against its
+//! physical range ([`file::ranges`]) and builds the simulator's [`SimConfig`] (SI). The planner
+//! settings stay in the file's units ([`PlannerFile`]) and reach the tree as written. It never
+//! panics on bad input; the CLI exits 2 on a [`ScenarioError`].
 //!
 //! It does not run anything: the run assembly builds a [`hoist_sim::Sim`] with
-//! [`Scenario::build_sim`], plans in [`Scenario::layout`] and hands [`PlannerSettings`] to the
-//! skills.
+//! [`Scenario::build_sim`], plans in [`Scenario::layout`] and hands the planner settings to the
+//! tree. [`show`] prints a loaded scenario with every default filled in.
 //!
 //! # Keys (every section optional but `plate`)
 //!
@@ -43,8 +44,8 @@
 pub mod error;
 pub mod expect;
 pub mod file;
-pub mod locate;
 pub mod overrides;
+pub mod show;
 pub mod validate;
 
 use std::path::{Path, PathBuf};
@@ -52,49 +53,10 @@ use std::path::{Path, PathBuf};
 use hoist_sim::SimConfig;
 use serde::Serialize;
 
-pub use error::{Position, Problem, ScenarioError};
+pub use error::ScenarioError;
 pub use expect::{Bound, Expect};
-pub use file::ScenarioFile;
-
-/// The planner's settings, SI (from `planner:`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct PlannerSettings {
-    /// ω = [ω_length, ω_load, ω_grasps] of Q = ωᵀf (paper eq. J).
-    pub weights: [f64; 3],
-    /// Lift until this tilt (rad).
-    pub threshold: f64,
-    /// Goal samples per arm.
-    pub goal_samples: usize,
-    /// Largest pushing-point speed (m/s).
-    pub v_max: f64,
-    /// Largest turn of the pushing direction between steps (rad).
-    pub gamma: f64,
-    pub push_force_max_n: f64,
-    pub hand_force_max_n: f64,
-    /// Seed of every randomised part of the run (the simulator's too).
-    pub seed: u64,
-    /// Tilt step of the tumbling trajectory (rad).
-    pub tilt_step: f64,
-    /// k1, k2, k3 of the tumbling objective.
-    pub tumble_weights: [f64; 3],
-}
-
-impl Default for PlannerSettings {
-    fn default() -> Self {
-        PlannerSettings {
-            weights: [1.0, 1.0, 1.0],
-            threshold: 50f64.to_radians(),
-            goal_samples: 300,
-            v_max: 0.03,
-            gamma: 20f64.to_radians(),
-            push_force_max_n: 30.0,
-            hand_force_max_n: 30.0,
-            seed: 1,
-            tilt_step: 5f64.to_radians(),
-            tumble_weights: [1.0, 150.0, 1.0],
-        }
-    }
-}
+pub use file::{PlannerFile, ScenarioFile};
+pub use hoist_config::{Location, Problem, Problems};
 
 /// BehaviorTree.CPP substitution rules for a scenario test.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -113,9 +75,10 @@ pub struct Scenario {
     pub source: Option<PathBuf>,
     /// The tree a scenario test runs (resolved against the scenario's folder).
     pub tree: Option<PathBuf>,
-    /// The simulated world.
+    /// The simulated world (SI).
     pub sim: SimConfig,
-    pub planner: PlannerSettings,
+    /// The planner settings, in the file's units.
+    pub planner: PlannerFile,
     /// Present when the scenario is a test.
     pub expect: Option<Expect>,
     pub substitutions: Option<Substitutions>,
@@ -123,10 +86,9 @@ pub struct Scenario {
     pub plugins: Vec<PathBuf>,
     /// A simulated run still going after this much virtual time fails (s, `sim.time_limit_s`).
     pub time_limit_s: f64,
+    /// The file as read (with its `--set` values), for [`show`].
+    pub file: ScenarioFile,
 }
-
-/// Default of `sim.time_limit_s`: half an hour of virtual time.
-pub const DEFAULT_TIME_LIMIT_S: f64 = 1800.0;
 
 impl Scenario {
     /// The simulated world of this scenario, ready to run (its seed is `planner.seed`).
@@ -143,12 +105,10 @@ impl Scenario {
 /// The shipped default scenario (the paper's plywood board).
 pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/plywood.yaml");
 
-/// Read and load `path`, with `--set` overrides applied before validation.
+/// Read and load `path` (a regular file of at most `hoist_config::limits::MAX_FILE_BYTES`),
+/// with `--set` overrides applied before validation.
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
-    let source = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
-        path: path.to_owned(),
-        source,
-    })?;
+    let source = hoist_config::read_text(path).map_err(|p| ScenarioError::Invalid(Problems(vec![p])))?;
     let dir = path.parent().unwrap_or(Path::new("."));
     let mut s = load_str(&source, path, dir, overrides)?;
     s.source = Some(path.to_owned());
@@ -172,80 +132,33 @@ pub fn load_str(
     dir: &Path,
     overrides: &[String],
 ) -> Result<Scenario, ScenarioError> {
-    let locator = locate::Locator::new(source);
-    let at = |line_col: Option<(usize, usize)>| Position {
-        file: name.to_owned(),
-        line_col,
-    };
-    let mut file: ScenarioFile = serde_saphyr::from_str(source).map_err(|e| {
-        let line_col = e
-            .location()
-            .map(|l| (l.line() as usize, l.column() as usize));
-        let message = plain_message(&e);
-        // A missing key is reported at its mapping, an unknown or mistyped one at itself.
-        let key = match line_col {
-            Some(lc) if message.starts_with("missing field") => locator.container_at(lc),
-            Some(lc) => locator.key_at(lc).unwrap_or_default(),
-            None => "",
-        }
-        .to_owned();
-        ScenarioError::Syntax(Problem {
-            at: at(line_col),
-            key,
-            message,
-        })
-    })?;
-    let mut set_keys = Vec::new();
+    let mut doc = hoist_config::Document::parse(source, &name.display().to_string())
+        .map_err(ScenarioError::Invalid)?;
     for assignment in overrides {
         let fail = |message: String| ScenarioError::Override {
             assignment: assignment.clone(),
             message,
         };
-        let (path, value) = overrides::parse_assignment(assignment).map_err(fail)?;
-        let mut doc = serde_json::to_value(&file).map_err(|e| fail(e.to_string()))?;
-        overrides::apply(&mut doc, &path, value).map_err(fail)?;
-        file = serde_json::from_value(doc).map_err(|e| fail(e.to_string()))?;
-        set_keys.push(path.join("."));
+        let (key, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| fail("expected KEY=VALUE".into()))?;
+        if value.trim().is_empty() {
+            return Err(fail("the value is empty".into()));
+        }
+        doc.set(key.trim(), value).map_err(fail)?;
     }
-    let (scenario, checks) = validate::build(&file, dir);
+    let reading = doc.read::<ScenarioFile>();
+    let mut checks = hoist_config::Checks::new(&doc, &reading.placeholders);
+    let clean = reading.problems.is_empty();
+    let scenario = reading
+        .value
+        .as_ref()
+        .and_then(|file| validate::build(file, dir, &mut checks, clean));
+    let mut problems = reading.problems;
+    problems.extend(checks.problems);
     match scenario {
-        Some(s) => Ok(s),
-        None => Err(ScenarioError::Invalid(
-            checks
-                .problems
-                .into_iter()
-                .map(|(key, message)| {
-                    // Positions of `--set` keys are in no file.
-                    let overridden = set_keys.iter().any(|k| {
-                        key.replace('[', ".")
-                            .replace(']', "")
-                            .starts_with(k.as_str())
-                    });
-                    let (at, message) = if overridden {
-                        (
-                            Position {
-                                file: PathBuf::from("--set"),
-                                line_col: None,
-                            },
-                            message,
-                        )
-                    } else {
-                        (at(locator.value(&key)), message)
-                    };
-                    Problem { at, key, message }
-                })
-                .collect(),
-        )),
-    }
-}
-
-/// serde-saphyr's message without its snippet and position suffix (we print the position first).
-fn plain_message(e: &serde_saphyr::Error) -> String {
-    let text = e.without_snippet().to_string();
-    let text = text.lines().next().unwrap_or_default().to_owned();
-    match text.rfind(" at line ") {
-        Some(cut) => text[..cut].to_owned(),
-        None => text,
+        Some(s) if problems.is_empty() => Ok(s),
+        _ => Err(ScenarioError::Invalid(doc.sorted(problems))),
     }
 }
 

@@ -48,8 +48,7 @@ fn threshold_deg(scenario: &Path) -> f64 {
     hoist::scenario::load(scenario, &[])
         .expect("scenario loads")
         .planner
-        .threshold
-        .to_degrees()
+        .threshold_deg
 }
 
 /// One line per action, for failure messages.

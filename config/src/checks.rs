@@ -88,8 +88,8 @@ impl<'d> Checks<'d> {
 }
 
 fn sp(unit: &str) -> String {
-    if unit.is_empty() {
-        String::new()
+    if unit.is_empty() || unit.starts_with('°') {
+        unit.to_owned()
     } else {
         format!(" {unit}")
     }
@@ -99,6 +99,8 @@ fn sp(unit: &str) -> String {
 fn shown(v: f64) -> String {
     if v.is_nan() {
         "NaN".to_owned()
+    } else if v.abs() >= 1e9 || (v != 0.0 && v.abs() < 1e-6) {
+        format!("{v:e}")
     } else {
         format!("{v}")
     }

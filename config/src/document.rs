@@ -253,18 +253,35 @@ impl Document {
         Ok(())
     }
 
-    /// The node at key path `key` (`plate.mass_kg`, `obstacles[1].size_mm`), if the document
+    /// The node at key path `key` (`plate.mass_kg`, `obstacles[1].size_mm`; a key that holds
+    /// dots itself, like `expect`'s `summary.max_hand_force_n`, matches too), if the document
     /// has one.
     pub fn get(&self, key: &str) -> Option<&Node> {
         let mut here = &self.root;
-        for part in split_path(key) {
-            here = match (&here.value, part) {
-                (NodeValue::Map(entries), Part::Key(k)) => {
-                    &entries.iter().find(|(name, _)| name.key_text() == k)?.1
+        let mut rest = key;
+        while !rest.is_empty() {
+            rest = rest.strip_prefix('.').unwrap_or(rest);
+            match &here.value {
+                NodeValue::Seq(items) => {
+                    let r = rest.strip_prefix('[')?;
+                    let end = r.find(']')?;
+                    here = items.get(r[..end].parse::<usize>().ok()?)?;
+                    rest = &r[end + 1..];
                 }
-                (NodeValue::Seq(items), Part::Index(i)) => items.get(i)?,
-                _ => return None,
-            };
+                NodeValue::Map(entries) => {
+                    let (k, v) = entries
+                        .iter()
+                        .filter(|(k, _)| {
+                            let k = k.key_text();
+                            rest == k
+                                || rest.strip_prefix(k).is_some_and(|r| r.starts_with(['.', '[']))
+                        })
+                        .max_by_key(|(k, _)| k.key_text().len())?;
+                    here = v;
+                    rest = &rest[k.key_text().len()..];
+                }
+                NodeValue::Scalar { .. } => return None,
+            }
         }
         Some(here)
     }
@@ -304,33 +321,6 @@ impl Document {
     pub fn sorted(&self, problems: Vec<Problem>) -> Problems {
         Problems::sorted(problems, &self.sources)
     }
-}
-
-enum Part<'a> {
-    Key(&'a str),
-    Index(usize),
-}
-
-/// `a.b[2].c` → Key a, Key b, Index 2, Key c.
-fn split_path(key: &str) -> Vec<Part<'_>> {
-    let mut out = Vec::new();
-    for seg in key.split('.').filter(|s| !s.is_empty()) {
-        let (name, mut rest) = match seg.find('[') {
-            Some(i) => (&seg[..i], &seg[i..]),
-            None => (seg, ""),
-        };
-        if !name.is_empty() {
-            out.push(Part::Key(name));
-        }
-        while let Some(r) = rest.strip_prefix('[') {
-            let Some(end) = r.find(']') else { break };
-            if let Ok(i) = r[..end].parse() {
-                out.push(Part::Index(i));
-            }
-            rest = &r[end + 1..];
-        }
-    }
-    out
 }
 
 fn at(span: &Span) -> (usize, usize) {

@@ -43,11 +43,11 @@ impl TumblePlate {
             .map_err(|e| format!("{name}: {e}"))?;
         let p = &s.planner;
         let settings = TumbleSettings {
-            tilt_step: p.tilt_step,
+            tilt_step: p.tilt_step_deg.to_radians(),
             weights: p.tumble_weights,
             push_force_max: p.push_force_max_n,
-            v_max: p.v_max,
-            gamma: p.gamma,
+            v_max: p.v_max_mm_s * 1e-3,
+            gamma: p.gamma_deg.to_radians(),
             // The experiment runs its plans in parallel already.
             threads: 1,
             ..TumbleSettings::default()
@@ -56,7 +56,7 @@ impl TumblePlate {
             name: name.to_owned(),
             model: plate_model(&s.sim.plate),
             site,
-            start_tilt: p.threshold,
+            start_tilt: p.threshold_deg.to_radians(),
             settings,
         })
     }

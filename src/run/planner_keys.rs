@@ -9,7 +9,7 @@
 
 use hoist_engine::{Tree, Value};
 
-use crate::scenario::PlannerSettings;
+use crate::scenario::PlannerFile;
 
 /// The keys written, in order.
 pub const PLANNER_KEYS: [&str; 10] = [
@@ -32,11 +32,6 @@ pub enum Setting {
     Vector { literal: String, json: String },
 }
 
-/// Degrees without the noise of the deg → rad → deg round trip.
-fn deg(rad: f64) -> f64 {
-    (rad.to_degrees() * 1e9).round() / 1e9
-}
-
 fn vector(v: [f64; 3]) -> Setting {
     let parts: Vec<String> = v.iter().map(|x| x.to_string()).collect();
     Setting::Vector {
@@ -45,30 +40,30 @@ fn vector(v: [f64; 3]) -> Setting {
     }
 }
 
-/// The settings as (key, value), in the file's units.
-pub fn planner_entries(p: &PlannerSettings) -> Vec<(&'static str, Setting)> {
+/// The settings as (key, value), as the file wrote them.
+pub fn planner_entries(p: &PlannerFile) -> Vec<(&'static str, Setting)> {
     let n = |x: f64| Setting::Number(Value::Double(x));
     vec![
         ("weights", vector(p.weights)),
-        ("threshold_deg", n(deg(p.threshold))),
+        ("threshold_deg", n(p.threshold_deg)),
         (
             "goal_samples",
-            Setting::Number(Value::Int(p.goal_samples as i64)),
+            Setting::Number(Value::Int(i64::from(p.goal_samples))),
         ),
-        ("v_max_mm_s", n((p.v_max * 1e3 * 1e9).round() / 1e9)),
-        ("gamma_deg", n(deg(p.gamma))),
+        ("v_max_mm_s", n(p.v_max_mm_s)),
+        ("gamma_deg", n(p.gamma_deg)),
         ("push_force_max_n", n(p.push_force_max_n)),
         ("hand_force_max_n", n(p.hand_force_max_n)),
         // Seeds above i64::MAX keep their bits.
         ("seed", Setting::Number(Value::Int(p.seed as i64))),
-        ("tilt_step_deg", n(deg(p.tilt_step))),
+        ("tilt_step_deg", n(p.tilt_step_deg)),
         ("tumble_weights", vector(p.tumble_weights)),
     ]
 }
 
 /// Write the settings to the root blackboard. An error names the key and why its entry
 /// refused the value (a port of an incompatible type connected to it).
-pub fn write_planner_keys(tree: &mut Tree, p: &PlannerSettings) -> Result<(), String> {
+pub fn write_planner_keys(tree: &mut Tree, p: &PlannerFile) -> Result<(), String> {
     for (key, setting) in planner_entries(p) {
         let result = match setting {
             Setting::Number(v) => tree.set(key, v),

@@ -12,7 +12,7 @@ use nalgebra::Vector3;
 use super::context::skill_context;
 use super::error::SetupError;
 use super::watch::Attach;
-use crate::scenario::{PlannerSettings, Scenario};
+use crate::scenario::{PlannerFile, Scenario};
 
 /// What the report's measured numbers come from.
 pub enum World {
@@ -27,7 +27,7 @@ pub struct Session {
     pub backend: SharedBackend,
     pub world: World,
     pub context: Arc<SkillContext>,
-    pub planner: PlannerSettings,
+    pub planner: PlannerFile,
     pub scenario_name: Option<String>,
     /// Stop the run as a failure after this much back-end time (s).
     pub time_limit_s: Option<f64>,

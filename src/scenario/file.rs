@@ -1,7 +1,66 @@
-//! The scenario file as written (mm, deg, kg, N, s), parsed strictly: unknown keys are refused.
-//! Nothing here is checked for range or converted; [`super::validate`] does that.
+//! The scenario file as written (mm, deg, kg, N, s): its serde types are the one description
+//! of the keys, their types and their defaults (a key that is absent takes the default its doc
+//! comment names), and [`ranges`] holds every numeric key's physical range. Values stay in the
+//! file's units until [`super::validate`] builds the simulator's world (the one place that
+//! needs SI); the planner settings reach the tree as written.
 
 use serde::{Deserialize, Serialize};
+
+/// The physical range of every numeric key, `(low, high)` in the key's unit. Out of range is a
+/// located error; so is NaN or an infinity (refused when the file is read).
+pub mod ranges {
+    /// A plate's side lengths `h_mm`, `l_mm` (mm).
+    pub const PLATE_SIDE_MM: (f64, f64) = (10.0, 3000.0);
+    /// `plate.w_mm`.
+    pub const PLATE_THICKNESS_MM: (f64, f64) = (1.0, 1000.0);
+    /// `plate.mass_kg`, above 0: what a crane with four falls lifts with two UR3e.
+    pub const MASS_KG: (f64, f64) = (0.0, 200.0);
+    /// `mu_table`, `mu_finger`, `pulley.guide_friction`.
+    pub const FRICTION: (f64, f64) = (0.0, 2.0);
+    /// Any point of the world (pin, guide, table, camera, obstacles), per axis (mm).
+    pub const WORLD_MM: (f64, f64) = (-10_000.0, 10_000.0);
+    /// `pulley.falls`.
+    pub const FALLS: (u32, u32) = (1, 12);
+    /// `pulley.efficiency`, above 0.
+    pub const EFFICIENCY: (f64, f64) = (0.0, 1.0);
+    /// `pulley.rope_diameter_mm`.
+    pub const ROPE_DIAMETER_MM: (f64, f64) = (1.0, 50.0);
+    /// `pulley.bridle_mm` (and above half the hooked edge), `slack_mm`, `hanging_mm` (mm).
+    pub const ROPE_MM: (f64, f64) = (0.0, 20_000.0);
+    /// An obstacle's size, per axis, above 0 (mm).
+    pub const OBSTACLE_MM: (f64, f64) = (0.0, 10_000.0);
+    /// `camera.noise_mm`, `faults[].camera_noise.noise_mm`.
+    pub const NOISE_MM: (f64, f64) = (0.0, 100.0);
+    /// `camera.fov_deg`.
+    pub const FOV_DEG: (f64, f64) = (1.0, 170.0);
+    /// `camera.width_px`, `height_px`.
+    pub const PIXELS: (u32, u32) = (1, 4096);
+    /// `planner.weights`, `tumble_weights`: each at least 0, not all 0.
+    pub const WEIGHT: (f64, f64) = (0.0, 1e6);
+    /// `planner.threshold_deg`, strictly between.
+    pub const THRESHOLD_DEG: (f64, f64) = (0.0, 90.0);
+    /// `planner.goal_samples`: memory and planning time grow with it.
+    pub const GOAL_SAMPLES: (u32, u32) = (1, 100_000);
+    /// `planner.v_max_mm_s`, above 0.
+    pub const V_MAX_MM_S: (f64, f64) = (0.0, 1000.0);
+    /// `planner.gamma_deg`, above 0.
+    pub const GAMMA_DEG: (f64, f64) = (0.0, 180.0);
+    /// `push_force_max_n`, `hand_force_max_n`, above 0: a UR3e pushes with at most about 100 N
+    /// (above, the tumbling problem is not a robot's any more).
+    pub const FORCE_N: (f64, f64) = (0.0, 200.0);
+    /// `planner.tilt_step_deg`.
+    pub const TILT_STEP_DEG: (f64, f64) = (0.1, 45.0);
+    /// `sim.rate_hz`.
+    pub const RATE_HZ: (f64, f64) = (100.0, 10_000.0);
+    /// `sim.time_limit_s`, above 0: a day of simulated time.
+    pub const TIME_LIMIT_S: (f64, f64) = (0.0, 86_400.0);
+    /// Fault times (s).
+    pub const FAULT_S: (f64, f64) = (0.0, 1e9);
+    /// `grasp_slip.hold_n`.
+    pub const HOLD_N: (f64, f64) = (0.0, 1000.0);
+    /// `grasp_slip.grasp`, `motion_fail.motion`: counted from 1.
+    pub const COUNT: (u32, u32) = (1, 1_000_000);
+}
 
 /// The whole file (SPEC §7).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -25,10 +84,10 @@ pub struct ScenarioFile {
     pub obstacles: Vec<ObstacleFile>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub arms: Option<ArmsFile>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub planner: Option<PlannerFile>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub sim: Option<SimFile>,
+    #[serde(default)]
+    pub planner: PlannerFile,
+    #[serde(default)]
+    pub sim: SimFile,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub faults: Vec<FaultFile>,
     /// Interpreted by [`super::expect`] (a map of checks, see there).
@@ -106,8 +165,13 @@ pub struct PlateFile {
     pub l_mm: f64,
     pub w_mm: f64,
     pub mass_kg: f64,
-    pub mu_table: f64,
-    pub mu_finger: f64,
+    /// μ0, plate–table (default 0.6, the plywood board's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu_table: Option<f64>,
+    /// μ1, plate–fingertip (default 0.3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu_finger: Option<f64>,
+    /// Default `center`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub com: Option<ComFile>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -185,39 +249,65 @@ pub struct ArmsFile {
     pub right_q_deg: Option<[f64; 6]>,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// `planner:`, in the file's units; every key has its default here, and the tree reads them
+/// as written (`{@threshold_deg}`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct PlannerFile {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub weights: Option<[f64; 3]>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub threshold_deg: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub goal_samples: Option<u32>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub v_max_mm_s: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub gamma_deg: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub push_force_max_n: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub hand_force_max_n: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub seed: Option<u64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tilt_step_deg: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tumble_weights: Option<[f64; 3]>,
+    /// ω = [ω_length, ω_load, ω_grasps] of Q = ωᵀf (paper eq. J).
+    pub weights: [f64; 3],
+    /// Lift until this tilt (deg).
+    pub threshold_deg: f64,
+    /// Goal samples per arm.
+    pub goal_samples: u32,
+    /// Largest pushing-point speed (mm/s).
+    pub v_max_mm_s: f64,
+    /// Largest turn of the pushing direction between steps (deg).
+    pub gamma_deg: f64,
+    pub push_force_max_n: f64,
+    pub hand_force_max_n: f64,
+    /// Seed of every randomised part of the run (the simulator's too).
+    pub seed: u64,
+    /// Tilt step of the tumbling trajectory (deg).
+    pub tilt_step_deg: f64,
+    /// k1, k2, k3 of the tumbling objective.
+    pub tumble_weights: [f64; 3],
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+impl Default for PlannerFile {
+    fn default() -> Self {
+        PlannerFile {
+            weights: [1.0, 1.0, 1.0],
+            threshold_deg: 50.0,
+            goal_samples: 300,
+            v_max_mm_s: 30.0,
+            gamma_deg: 20.0,
+            push_force_max_n: 30.0,
+            hand_force_max_n: 30.0,
+            seed: 1,
+            tilt_step_deg: 5.0,
+            tumble_weights: [1.0, 150.0, 1.0],
+        }
+    }
+}
+
+/// `sim:`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct SimFile {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub rate_hz: Option<f64>,
+    /// Physics steps per simulated second.
+    pub rate_hz: f64,
     /// Virtual time after which a simulated run is stopped as a failure (s).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub time_limit_s: Option<f64>,
+    pub time_limit_s: f64,
+}
+
+impl Default for SimFile {
+    fn default() -> Self {
+        SimFile {
+            rate_hz: 240.0,
+            time_limit_s: 1800.0,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

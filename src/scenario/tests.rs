@@ -16,18 +16,22 @@ fn load_set(src: &str, sets: &[&str]) -> Result<Scenario, ScenarioError> {
     load_str(src, Path::new("t.yaml"), Path::new("dir"), &sets)
 }
 
+/// The one problem of a file with one mistake.
 fn syntax(r: Result<Scenario, ScenarioError>) -> Problem {
-    match r {
-        Err(ScenarioError::Syntax(p)) => p,
-        other => panic!("expected a syntax error, got {other:?}"),
-    }
+    let p = invalid(r);
+    assert_eq!(p.len(), 1, "{p:?}");
+    p[0].clone()
 }
 
 fn invalid(r: Result<Scenario, ScenarioError>) -> Vec<Problem> {
     match r {
-        Err(ScenarioError::Invalid(p)) => p,
-        other => panic!("expected range errors, got {other:?}"),
+        Err(ScenarioError::Invalid(p)) => p.0,
+        other => panic!("expected problems, got {other:?}"),
     }
+}
+
+fn lines(r: Result<Scenario, ScenarioError>) -> Vec<String> {
+    invalid(r).iter().map(ToString::to_string).collect()
 }
 
 #[test]
@@ -36,7 +40,7 @@ fn minimal_scenario_gets_documented_defaults() {
     assert_eq!(s.sim.plate.h, 0.5);
     assert_eq!(s.sim.plate.com, hoist_sim::Com::Center);
     assert_eq!(s.planner.weights, [1.0, 1.0, 1.0]);
-    assert!((s.planner.threshold.to_degrees() - 50.0).abs() < 1e-9);
+    assert_eq!(s.planner.threshold_deg, 50.0);
     assert_eq!(s.sim.layout.falls, 4);
     assert!(s.expect.is_none());
 }
@@ -55,7 +59,7 @@ fn unknown_key_is_refused_with_its_path() {
     let p = syntax(load(&src));
     assert_eq!(p.at.line_col.map(|l| l.0), Some(4), "{p}");
     assert_eq!(p.key, "planner.treshold", "{p}");
-    assert!(p.message.contains("treshold"), "{p}");
+    assert_eq!(p.message, "unknown key; did you mean `threshold_deg`?", "{p}");
     let top = syntax(load(&format!("{MINIMAL}plates: 1\n")));
     assert_eq!(top.key, "plates", "{top}");
 }
@@ -63,11 +67,11 @@ fn unknown_key_is_refused_with_its_path() {
 #[test]
 fn missing_plate_and_missing_plate_keys_are_named() {
     let p = syntax(load("planner: {threshold_deg: 50}\n"));
-    assert!(p.message.contains("plate"), "{p}");
+    assert_eq!(p.to_string(), "t.yaml:1:1: plate: missing (a mapping is needed)");
     let p = syntax(load(
         "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mu_table: 0.6, mu_finger: 0.3}\n",
     ));
-    assert!(p.message.contains("mass_kg"), "{p}");
+    assert_eq!(p.to_string(), "t.yaml:1:8: plate.mass_kg: missing (a number is needed)");
 }
 
 #[test]
@@ -79,6 +83,7 @@ fn wrong_type_points_at_the_value() {
     assert_eq!(p.key, "plate.mass_kg", "{p}");
     let p = syntax(load(&format!("{MINIMAL}planner: {{weights: [1, 1]}}\n")));
     assert!(p.key.starts_with("planner.weights"), "{p}");
+    assert_eq!(p.message, "expected a list of 3, got 2 items");
 }
 
 #[test]
@@ -108,7 +113,7 @@ fn range_errors_are_all_reported_with_positions() {
         "{MINIMAL}planner: {{weights: [1, -1, 0], threshold_deg: 0}}\n"
     )));
     assert_eq!(neg.len(), 2);
-    assert!(neg[0].message.contains("negative"));
+    assert!(neg[0].message.contains("from 0 to"), "{}", neg[0]);
 }
 
 #[test]
@@ -181,18 +186,29 @@ fn set_overrides_apply_before_validation() {
         ],
     )
     .unwrap();
-    assert!((s.planner.threshold.to_degrees() - 55.0).abs() < 1e-9);
+    assert_eq!(s.planner.threshold_deg, 55.0);
     assert_eq!(s.sim.plate.com, hoist_sim::Com::Quarter);
     assert_eq!(s.planner.weights, [1.0, 0.0, 0.0]);
-    let bad = invalid(load_set(MINIMAL, &["planner.threshold_deg=120"]));
-    assert_eq!(bad[0].at.file, Path::new("--set"));
-    assert_eq!(bad[0].key, "planner.threshold_deg");
+    let bad = lines(load_set(MINIMAL, &["planner.threshold_deg=120"]));
+    assert_eq!(
+        bad,
+        ["--set planner.threshold_deg=120: planner.threshold_deg: must be above 0 and below 90°, got 120"]
+    );
+    let bad = lines(load_set(
+        MINIMAL,
+        &["planner.treshold_deg=5", "plate.mass_kg=heavy"],
+    ));
+    assert_eq!(
+        bad,
+        [
+            "--set planner.treshold_deg=5: planner.treshold_deg: unknown key; did you mean `threshold_deg`?",
+            "--set plate.mass_kg=heavy: plate.mass_kg: expected a number, got `heavy`",
+        ]
+    );
     for (set, needle) in [
-        ("planner.treshold_deg=5", "treshold_deg"),
-        ("plate.mass_kg=heavy", "invalid type"),
         ("plate.mass_kg.value=3", "not a mapping"),
         ("nonsense", "KEY=VALUE"),
-        ("obstacles.3.size_mm=[1,1,1]", "out of range"),
+        ("obstacles.3.size_mm=[1,1,1]", "no item 3"),
     ] {
         match load_set(MINIMAL, &[set]) {
             Err(ScenarioError::Override {
@@ -250,7 +266,7 @@ fn substitutions_path_or_inline() {
         Some(Substitutions::Inline(_))
     ));
     let bad = invalid(load(&format!("{MINIMAL}substitutions: {{Rules: {{}}}}\n")));
-    assert_eq!(bad[0].key, "substitutions.Rules");
+    assert!(bad.iter().any(|p| p.key == "substitutions.Rules"), "{bad:?}");
 }
 
 #[test]
@@ -270,10 +286,7 @@ fn shipped_scenarios_hold_the_papers_table_one() {
             "{name}"
         );
         assert_eq!(p.com, hoist_sim::Com::Center);
-        assert!(
-            (s.planner.threshold.to_degrees() - thr).abs() < 1e-9,
-            "{name}"
-        );
+        assert_eq!(s.planner.threshold_deg, thr, "{name}");
         assert!(s.tree.as_ref().unwrap().ends_with("flip_plate.xml"));
         let sim = s.build_sim().expect("the shipped world builds");
         assert!(
@@ -313,4 +326,87 @@ fn odd_documents_are_errors_not_panics() {
     ] {
         assert!(load_set(MINIMAL, &[set]).is_err(), "accepted --set {set}");
     }
+}
+
+#[test]
+fn five_mistakes_give_five_located_messages() {
+    // A wrong type, an unknown key, a NaN, a value out of range and a missing key (issue 16).
+    let src = "plate:\n  h_mm: 500\n  l_mm: tall\n  w_mm: .nan\n  mass_kg: -2\nplanner:\n  treshold_deg: 50\n  goal_samples: 1000000000\n";
+    assert_eq!(
+        lines(load(src)),
+        [
+            "t.yaml:3:9: plate.l_mm: expected a number, got `tall`",
+            "t.yaml:4:9: plate.w_mm: is NaN (not a number): a finite number is needed",
+            "t.yaml:5:12: plate.mass_kg: must be above 0 and at most 200 kg, got -2",
+            "t.yaml:7:3: planner.treshold_deg: unknown key; did you mean `threshold_deg`?",
+            "t.yaml:8:17: planner.goal_samples: must be from 1 to 100000, got 1000000000",
+        ]
+    );
+}
+
+#[test]
+fn friction_keys_are_optional_and_a_bad_mass_is_named() {
+    // Issue 16 case 9: a negative mass without mu_table reported only "missing field mu_table".
+    let p = lines(load("plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: -6.4}\n"));
+    assert_eq!(p, ["t.yaml:1:50: plate.mass_kg: must be above 0 and at most 200 kg, got -6.4"]);
+    let s = load("plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4}\n").unwrap();
+    assert_eq!((s.sim.plate.mu_table, s.sim.plate.mu_finger), (0.6, 0.3));
+}
+
+#[test]
+fn huge_values_are_refused_where_they_are_written() {
+    // Issue 16 cases 4 and 9: 1e9 forces and sizes were accepted or blamed on center_mm.
+    let p = lines(load(&MINIMAL.replace("l_mm: 400", "l_mm: 1e9")));
+    assert_eq!(p, ["t.yaml:1:26: plate.l_mm: must be from 10 to 3000 mm, got 1e9"]);
+    let p = lines(load(&format!(
+        "{MINIMAL}planner: {{push_force_max_n: 1e9, hand_force_max_n: 1e9, v_max_mm_s: 1e9}}\n"
+    )));
+    assert_eq!(p.len(), 3, "{p:?}");
+    assert!(p.iter().all(|l| l.contains("got 1e9")), "{p:?}");
+    // A plate too long for the table, placed by default: the plate is named, not center_mm.
+    let p = invalid(load(&MINIMAL.replace("h_mm: 500", "h_mm: 2900")));
+    assert_eq!(p.len(), 1, "{p:?}");
+    assert_eq!(p[0].key, "plate");
+    assert!(p[0].message.contains("give center_mm"), "{}", p[0]);
+    let p = lines(load(&format!("{MINIMAL}pulley: {{pin_mm: [1e12, 0, 2500]}}\n")));
+    assert_eq!(
+        p,
+        ["t.yaml:2:18: pulley.pin_mm: every value must be from -10000 to 10000 mm, got 1e12"]
+    );
+}
+
+#[test]
+fn show_fills_every_default_in_the_files_units() {
+    let s = load(MINIMAL).unwrap();
+    let text = super::show::to_yaml(&s).unwrap();
+    for needle in [
+        "threshold_deg: 50",
+        "goal_samples: 300",
+        "rate_hz: 240",
+        "falls: 4",
+        "pin_mm:",
+        "- 580",
+        "top_mm: 1094",
+        "com: center",
+        "hook: top_left",
+        "center_mm:",
+        "fov_deg:",
+        "left_q_deg:",
+    ] {
+        assert!(text.contains(needle), "{needle} missing in\n{text}");
+    }
+    // The shown file loads to the same world.
+    let again = load_str(&text, Path::new("shown.yaml"), Path::new("dir"), &[]).unwrap();
+    let placed = s.sim.plate.default_center(&s.sim.layout);
+    let shown = again.sim.plate.center.expect("center_mm shown");
+    assert!((shown[0] - placed[0]).abs() < 1e-9 && (shown[1] - placed[1]).abs() < 1e-9);
+    assert_eq!(
+        hoist_sim::PlateSpec {
+            center: None,
+            ..again.sim.plate.clone()
+        },
+        s.sim.plate
+    );
+    assert_eq!(again.planner, s.planner);
+    assert!((again.sim.layout.pulley_pin - s.sim.layout.pulley_pin).norm() < 1e-12);
 }

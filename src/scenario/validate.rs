@@ -1,73 +1,53 @@
-//! Second stage: range checks on the parsed file and conversion to SI — the simulator's
-//! [`SimConfig`] and the planner's [`PlannerSettings`]. Every problem is collected with its key
-//! path, so a file with several mistakes reports them all at once.
+//! Second stage: range checks on the parsed file ([`super::file::ranges`]) and the simulator's
+//! [`SimConfig`] built from it — the one place the file's mm and degrees become SI. Every
+//! problem is collected with its key, so a file with several mistakes reports them all at once.
 
 use std::path::{Path, PathBuf};
 
+use hoist_config::Checks;
 use hoist_robot::ArmId;
 use hoist_sim::{Com, Fault, HookCorner, Obstacle, SimConfig};
 use nalgebra::{Point3, Vector3};
 use serde_json::Value;
 
 use super::expect::{Bound, Expect, FailureExpect, NODE_STATUSES, REPORT_ROOTS};
-use super::file::{ArmFile, ComFile, ComName, FaultFile, HookFile, ScenarioFile};
-use super::{PlannerSettings, Scenario, Substitutions};
+use super::file::{ArmFile, ComFile, ComName, FaultFile, HookFile, ScenarioFile, ranges};
+use super::{Scenario, Substitutions};
 
-/// Collected problems: (key path, message).
-#[derive(Default)]
-pub struct Checks {
-    pub problems: Vec<(String, String)>,
+/// `[lo, hi]`.
+fn within(c: &mut Checks, key: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> f64 {
+    c.range(key, v, lo, hi, unit)
 }
 
-impl Checks {
-    fn fail(&mut self, key: impl Into<String>, message: impl Into<String>) {
-        self.problems.push((key.into(), message.into()));
-    }
+/// `(lo, hi]`.
+fn above(c: &mut Checks, key: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> f64 {
+    c.above(key, v, lo, hi, unit)
+}
 
-    fn positive(&mut self, key: &str, v: f64) -> f64 {
-        if !(v.is_finite() && v > 0.0) {
-            self.fail(key, format!("must be positive, got {v}"));
-        }
-        v
+fn count(c: &mut Checks, key: &str, v: u32, (lo, hi): (u32, u32)) -> u32 {
+    if !(lo..=hi).contains(&v) {
+        c.fail(key, format!("must be from {lo} to {hi}, got {v}"));
     }
+    v
+}
 
-    fn non_negative(&mut self, key: &str, v: f64) -> f64 {
-        if !(v.is_finite() && v >= 0.0) {
-            self.fail(key, format!("must not be negative, got {v}"));
-        }
-        v
-    }
+fn world_mm(c: &mut Checks, key: &str, v: [f64; 3]) -> Point3<f64> {
+    let (lo, hi) = ranges::WORLD_MM;
+    let v = c.each(key, v, lo, hi, "mm");
+    Point3::new(mm(v[0]), mm(v[1]), mm(v[2]))
+}
 
-    fn within(&mut self, key: &str, v: f64, lo: f64, hi: f64, what: &str) -> f64 {
-        if !(v.is_finite() && v >= lo && v <= hi) {
-            self.fail(key, format!("must be in {what}, got {v}"));
-        }
-        v
+fn weights(c: &mut Checks, key: &str, w: [f64; 3]) -> [f64; 3] {
+    let (lo, hi) = ranges::WEIGHT;
+    c.each(key, w, lo, hi, "");
+    if w.iter().all(|x| *x == 0.0) {
+        c.fail(key, "weights must not all be zero");
     }
-
-    fn finite<const N: usize>(&mut self, key: &str, v: [f64; N]) -> [f64; N] {
-        if v.iter().any(|x| !x.is_finite()) {
-            self.fail(key, "must be finite numbers");
-        }
-        v
-    }
-
-    fn weights(&mut self, key: &str, w: [f64; 3]) -> [f64; 3] {
-        if w.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
-            self.fail(key, format!("weights must not be negative, got {w:?}"));
-        } else if w.iter().all(|x| *x == 0.0) {
-            self.fail(key, "weights must not all be zero");
-        }
-        w
-    }
+    w
 }
 
 fn mm(v: f64) -> f64 {
     v * 1e-3
-}
-
-fn point_mm(v: [f64; 3]) -> Point3<f64> {
-    Point3::new(mm(v[0]), mm(v[1]), mm(v[2]))
 }
 
 fn arm(a: ArmFile) -> ArmId {
@@ -77,20 +57,30 @@ fn arm(a: ArmFile) -> ArmId {
     }
 }
 
-/// Check `file` and build the scenario; `dir` resolves relative paths.
-pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
-    let mut c = Checks::default();
+/// Check `file` and build the scenario; `dir` resolves relative paths. Problems go to `c`;
+/// the scenario is `None` if there are any. `read_cleanly`: the file had no problems before
+/// these checks (so placeholders hold nothing that the simulator's own checks could trip on).
+pub fn build(
+    file: &ScenarioFile,
+    dir: &Path,
+    c: &mut Checks,
+    read_cleanly: bool,
+) -> Option<Scenario> {
     let mut cfg = SimConfig::default();
 
     // plate
     let p = &file.plate;
     let plate = &mut cfg.plate;
-    plate.h = mm(c.positive("plate.h_mm", p.h_mm));
-    plate.l = mm(c.positive("plate.l_mm", p.l_mm));
-    plate.w = mm(c.positive("plate.w_mm", p.w_mm));
-    plate.mass_kg = c.positive("plate.mass_kg", p.mass_kg);
-    plate.mu_table = c.within("plate.mu_table", p.mu_table, 0.0, 2.0, "[0, 2]");
-    plate.mu_finger = c.within("plate.mu_finger", p.mu_finger, 0.0, 2.0, "[0, 2]");
+    plate.h = mm(within(c, "plate.h_mm", p.h_mm, ranges::PLATE_SIDE_MM, "mm"));
+    plate.l = mm(within(c, "plate.l_mm", p.l_mm, ranges::PLATE_SIDE_MM, "mm"));
+    plate.w = mm(within(c, "plate.w_mm", p.w_mm, ranges::PLATE_THICKNESS_MM, "mm"));
+    plate.mass_kg = above(c, "plate.mass_kg", p.mass_kg, ranges::MASS_KG, "kg");
+    if let Some(mu) = p.mu_table {
+        plate.mu_table = within(c, "plate.mu_table", mu, ranges::FRICTION, "");
+    }
+    if let Some(mu) = p.mu_finger {
+        plate.mu_finger = within(c, "plate.mu_finger", mu, ranges::FRICTION, "");
+    }
     plate.com = match &p.com {
         None | Some(ComFile::Named(ComName::Center)) => Com::Center,
         Some(ComFile::Named(ComName::Quarter)) => Com::Quarter,
@@ -115,39 +105,41 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
         Some(HookFile::TopRight) => HookCorner::TopRight,
     };
     plate.center = p.center_mm.map(|v| {
-        let v = c.finite("plate.center_mm", v);
+        let (lo, hi) = ranges::WORLD_MM;
+        let v = c.each("plate.center_mm", v, lo, hi, "mm");
         [mm(v[0]), mm(v[1])]
     });
 
     // pulley
     if let Some(q) = &file.pulley {
         if let Some(f) = q.falls {
-            if f == 0 || f > 12 {
-                c.fail("pulley.falls", format!("must be between 1 and 12, got {f}"));
-            }
-            cfg.layout.falls = f;
+            cfg.layout.falls = count(c, "pulley.falls", f, ranges::FALLS);
         }
         if let Some(v) = q.pin_mm {
-            cfg.layout.pulley_pin = point_mm(c.finite("pulley.pin_mm", v));
+            cfg.layout.pulley_pin = world_mm(c, "pulley.pin_mm", v);
         }
         if let Some(v) = q.guide_mm {
-            cfg.layout.guide_sheave = point_mm(c.finite("pulley.guide_mm", v));
+            cfg.layout.guide_sheave = world_mm(c, "pulley.guide_mm", v);
         }
         let cr = &mut cfg.crane;
         if let Some(v) = q.efficiency {
-            if !(v > 0.0 && v <= 1.0) {
-                c.fail("pulley.efficiency", format!("must be in (0, 1], got {v}"));
-            }
-            cr.efficiency = v;
+            cr.efficiency = above(c, "pulley.efficiency", v, ranges::EFFICIENCY, "");
         }
         if let Some(v) = q.guide_friction {
-            cr.guide_friction = c.within("pulley.guide_friction", v, 0.0, 2.0, "[0, 2]");
+            cr.guide_friction = within(c, "pulley.guide_friction", v, ranges::FRICTION, "");
         }
         if let Some(v) = q.rope_diameter_mm {
-            cr.rope_diameter = mm(c.within("pulley.rope_diameter_mm", v, 1.0, 50.0, "[1, 50] mm"));
+            cr.rope_diameter = mm(within(
+                c,
+                "pulley.rope_diameter_mm",
+                v,
+                ranges::ROPE_DIAMETER_MM,
+                "mm",
+            ));
         }
         if let Some(v) = q.bridle_mm {
-            if v.is_nan() || v <= 0.5 * p.l_mm {
+            within(c, "pulley.bridle_mm", v, ranges::ROPE_MM, "mm");
+            if v <= 0.5 * p.l_mm {
                 c.fail(
                     "pulley.bridle_mm",
                     format!(
@@ -159,24 +151,26 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
             cr.bridle_len = Some(mm(v));
         }
         if let Some(v) = q.slack_mm {
-            cr.slack = mm(c.non_negative("pulley.slack_mm", v));
+            cr.slack = mm(within(c, "pulley.slack_mm", v, ranges::ROPE_MM, "mm"));
         }
         if let Some(v) = q.hanging_mm {
-            cr.hanging = Some(mm(c.positive("pulley.hanging_mm", v)));
+            cr.hanging = Some(mm(above(c, "pulley.hanging_mm", v, ranges::ROPE_MM, "mm")));
         }
     }
 
     // table
     if let Some(t) = &file.table {
+        let (lo, hi) = ranges::WORLD_MM;
         if let Some(v) = t.top_mm {
-            cfg.layout.table.top_z = mm(c.finite("table.top_mm", [v])[0]);
+            cfg.layout.table.top_z = mm(within(c, "table.top_mm", v, (lo, hi), "mm"));
         }
         for (key, val, dst) in [
             ("table.x_mm", t.x_mm, &mut cfg.layout.table.x),
             ("table.y_mm", t.y_mm, &mut cfg.layout.table.y),
         ] {
             if let Some(v) = val {
-                if v[0].is_nan() || v[1].is_nan() || v[0] >= v[1] {
+                let v = c.each(key, v, lo, hi, "mm");
+                if v[0] >= v[1] {
                     c.fail(key, format!("must be [min, max] with min < max, got {v:?}"));
                 }
                 *dst = [mm(v[0]), mm(v[1])];
@@ -187,20 +181,20 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
     // camera
     if let Some(cam) = &file.camera {
         if let Some(v) = cam.noise_mm {
-            cfg.camera.noise = mm(c.non_negative("camera.noise_mm", v));
+            cfg.camera.noise = mm(within(c, "camera.noise_mm", v, ranges::NOISE_MM, "mm"));
         }
         if let Some(v) = cam.dropout {
             if !(0.0..1.0).contains(&v) {
-                c.fail("camera.dropout", format!("must be in [0, 1), got {v}"));
+                c.fail("camera.dropout", format!("must be from 0 to below 1, got {v}"));
             }
             cfg.camera.dropout = v;
         }
         let lc = &mut cfg.layout.camera;
         if let Some(v) = cam.position_mm {
-            lc.position = point_mm(c.finite("camera.position_mm", v));
+            lc.position = world_mm(c, "camera.position_mm", v);
         }
         if let Some(v) = cam.look_at_mm {
-            lc.look_at = point_mm(c.finite("camera.look_at_mm", v));
+            lc.look_at = world_mm(c, "camera.look_at_mm", v);
         }
         if (lc.look_at - lc.position).norm() < 1e-6 {
             c.fail(
@@ -209,34 +203,31 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
             );
         }
         if let Some(v) = cam.fov_deg {
-            lc.fov_y = c
-                .within("camera.fov_deg", v, 1.0, 170.0, "[1, 170]°")
-                .to_radians();
+            lc.fov_y = within(c, "camera.fov_deg", v, ranges::FOV_DEG, "°").to_radians();
         }
         for (key, val, dst) in [
             ("camera.width_px", cam.width_px, &mut lc.width_px),
             ("camera.height_px", cam.height_px, &mut lc.height_px),
         ] {
             if let Some(v) = val {
-                if !(1..=4096).contains(&v) {
-                    c.fail(key, format!("must be in [1, 4096], got {v}"));
-                }
-                *dst = v;
+                *dst = count(c, key, v, ranges::PIXELS);
             }
         }
     }
 
     // obstacles
     for (i, o) in file.obstacles.iter().enumerate() {
-        let size = c.finite(&format!("obstacles[{i}].size_mm"), o.size_mm);
-        if size.iter().any(|s| *s <= 0.0) {
+        let (lo, hi) = ranges::OBSTACLE_MM;
+        let key = format!("obstacles[{i}].size_mm");
+        let size = o.size_mm;
+        if !size.iter().all(|s| *s > lo && *s <= hi) {
             c.fail(
-                format!("obstacles[{i}].size_mm"),
-                format!("sizes must be positive, got {size:?}"),
+                &key,
+                format!("sizes must be above {lo} and at most {hi} mm, got {size:?}"),
             );
         }
         cfg.obstacles.push(Obstacle {
-            center: point_mm(c.finite(&format!("obstacles[{i}].center_mm"), o.center_mm)),
+            center: world_mm(c, &format!("obstacles[{i}].center_mm"), o.center_mm),
             size: Vector3::new(mm(size[0]), mm(size[1]), mm(size[2])),
         });
     }
@@ -248,144 +239,86 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
             ("arms.right_q_deg", a.right_q_deg, 1),
         ] {
             if let Some(q) = val {
-                let q = q.map(f64::to_radians);
                 for (j, v) in q.iter().enumerate() {
-                    if !(v.is_finite() && v.abs() <= hoist_sim::arm::Q_LIMIT[j] + 1e-9) {
-                        c.fail(
-                            key,
-                            format!(
-                                "joint {} at {:.1}° exceeds ±{:.0}°",
-                                j + 1,
-                                v.to_degrees(),
-                                hoist_sim::arm::Q_LIMIT[j].to_degrees()
-                            ),
-                        );
+                    let limit = hoist_sim::arm::Q_LIMIT[j].to_degrees();
+                    if !(v.abs() <= limit + 1e-7) {
+                        c.fail(key, format!("joint {} at {v}° exceeds ±{limit:.0}°", j + 1));
                     }
                 }
-                cfg.initial_q[i] = q;
+                cfg.initial_q[i] = q.map(f64::to_radians);
             }
         }
     }
 
-    // planner
-    let mut planner = PlannerSettings::default();
-    if let Some(pl) = &file.planner {
-        if let Some(w) = pl.weights {
-            planner.weights = c.weights("planner.weights", w);
-        }
-        if let Some(v) = pl.threshold_deg {
-            if !(v > 0.0 && v < 90.0) {
-                c.fail(
-                    "planner.threshold_deg",
-                    format!("must be in (0, 90)°, got {v}"),
-                );
-            }
-            planner.threshold = v.to_radians();
-        }
-        if let Some(v) = pl.goal_samples {
-            if v == 0 {
-                c.fail("planner.goal_samples", "must be at least 1");
-            }
-            planner.goal_samples = v as usize;
-        }
-        if let Some(v) = pl.v_max_mm_s {
-            planner.v_max = mm(c.positive("planner.v_max_mm_s", v));
-        }
-        if let Some(v) = pl.gamma_deg {
-            planner.gamma = c
-                .within("planner.gamma_deg", v, 1e-9, 180.0, "(0, 180]°")
-                .to_radians();
-        }
-        if let Some(v) = pl.push_force_max_n {
-            planner.push_force_max_n = c.positive("planner.push_force_max_n", v);
-        }
-        if let Some(v) = pl.hand_force_max_n {
-            planner.hand_force_max_n = c.positive("planner.hand_force_max_n", v);
-        }
-        if let Some(v) = pl.seed {
-            planner.seed = v;
-        }
-        if let Some(v) = pl.tilt_step_deg {
-            planner.tilt_step = c
-                .within("planner.tilt_step_deg", v, 0.1, 45.0, "[0.1, 45]°")
-                .to_radians();
-        }
-        if let Some(w) = pl.tumble_weights {
-            planner.tumble_weights = c.weights("planner.tumble_weights", w);
-        }
+    // planner: checked here, kept in the file's units (the tree reads them as written)
+    let pl = &file.planner;
+    weights(c, "planner.weights", pl.weights);
+    let (lo, hi) = ranges::THRESHOLD_DEG;
+    if !(pl.threshold_deg > lo && pl.threshold_deg < hi) {
+        c.fail(
+            "planner.threshold_deg",
+            format!("must be above {lo} and below {hi}°, got {}", pl.threshold_deg),
+        );
     }
-    cfg.seed = planner.seed;
+    count(c, "planner.goal_samples", pl.goal_samples, ranges::GOAL_SAMPLES);
+    above(c, "planner.v_max_mm_s", pl.v_max_mm_s, ranges::V_MAX_MM_S, "mm/s");
+    above(c, "planner.gamma_deg", pl.gamma_deg, ranges::GAMMA_DEG, "°");
+    above(c, "planner.push_force_max_n", pl.push_force_max_n, ranges::FORCE_N, "N");
+    above(c, "planner.hand_force_max_n", pl.hand_force_max_n, ranges::FORCE_N, "N");
+    within(c, "planner.tilt_step_deg", pl.tilt_step_deg, ranges::TILT_STEP_DEG, "°");
+    weights(c, "planner.tumble_weights", pl.tumble_weights);
+    cfg.seed = pl.seed;
 
-    let mut time_limit_s = super::DEFAULT_TIME_LIMIT_S;
-    if let Some(s) = &file.sim {
-        if let Some(hz) = s.rate_hz {
-            cfg.physics.dt = 1.0 / c.within("sim.rate_hz", hz, 100.0, 10_000.0, "[100, 10000] Hz");
-        }
-        if let Some(t) = s.time_limit_s {
-            time_limit_s = c.positive("sim.time_limit_s", t);
-        }
-    }
+    cfg.physics.dt = 1.0 / within(c, "sim.rate_hz", file.sim.rate_hz, ranges::RATE_HZ, "Hz");
+    let time_limit_s = above(
+        c,
+        "sim.time_limit_s",
+        file.sim.time_limit_s,
+        ranges::TIME_LIMIT_S,
+        "s",
+    );
 
     // faults
     for (i, f) in file.faults.iter().enumerate() {
         let key = |field: &str| format!("faults[{i}].{field}");
+        let t = ranges::FAULT_S;
         let fault = match *f {
             FaultFile::GraspSlip {
                 arm: a,
                 grasp,
                 after_s,
                 hold_n,
-            } => {
-                if grasp == 0 {
-                    c.fail(key("grasp_slip.grasp"), "grasps are counted from 1");
-                }
-                Fault::GraspSlip {
-                    arm: arm(a),
-                    grasp,
-                    after_s: c.non_negative(&key("grasp_slip.after_s"), after_s),
-                    hold_n: c.non_negative(&key("grasp_slip.hold_n"), hold_n),
-                }
-            }
+            } => Fault::GraspSlip {
+                arm: arm(a),
+                grasp: count(c, &key("grasp_slip.grasp"), grasp, ranges::COUNT),
+                after_s: within(c, &key("grasp_slip.after_s"), after_s, t, "s"),
+                hold_n: within(c, &key("grasp_slip.hold_n"), hold_n, ranges::HOLD_N, "N"),
+            },
             FaultFile::RopeLost { arm: a, at_s } => Fault::RopeLost {
                 arm: a.map(arm),
-                at_s: c.non_negative(&key("rope_lost.at_s"), at_s),
+                at_s: within(c, &key("rope_lost.at_s"), at_s, t, "s"),
             },
             FaultFile::MotionFail {
                 arm: a,
                 motion,
                 at_fraction,
-            } => {
-                if motion == 0 {
-                    c.fail(key("motion_fail.motion"), "motions are counted from 1");
-                }
-                Fault::MotionFail {
-                    arm: arm(a),
-                    motion,
-                    at_fraction: c.within(
-                        &key("motion_fail.at_fraction"),
-                        at_fraction,
-                        0.0,
-                        1.0,
-                        "[0, 1]",
-                    ),
-                }
-            }
+            } => Fault::MotionFail {
+                arm: arm(a),
+                motion: count(c, &key("motion_fail.motion"), motion, ranges::COUNT),
+                at_fraction: within(c, &key("motion_fail.at_fraction"), at_fraction, (0.0, 1.0), ""),
+            },
             FaultFile::CameraOutliers {
                 fraction,
                 from_s,
                 until_s,
             } => {
+                within(c, &key("camera_outliers.from_s"), from_s, t, "s");
+                within(c, &key("camera_outliers.until_s"), until_s, t, "s");
                 if until_s < from_s {
-                    c.fail(key("camera_outliers.until_s"), "must not be before from_s");
+                    c.fail(&key("camera_outliers.until_s"), "must not be before from_s");
                 }
                 Fault::CameraOutliers {
-                    fraction: c.within(
-                        &key("camera_outliers.fraction"),
-                        fraction,
-                        0.0,
-                        1.0,
-                        "[0, 1]",
-                    ),
+                    fraction: within(c, &key("camera_outliers.fraction"), fraction, (0.0, 1.0), ""),
                     from_s,
                     until_s,
                 }
@@ -395,63 +328,81 @@ pub fn build(file: &ScenarioFile, dir: &Path) -> (Option<Scenario>, Checks) {
                 from_s,
                 until_s,
             } => {
+                within(c, &key("camera_noise.from_s"), from_s, t, "s");
+                within(c, &key("camera_noise.until_s"), until_s, t, "s");
                 if until_s < from_s {
-                    c.fail(key("camera_noise.until_s"), "must not be before from_s");
+                    c.fail(&key("camera_noise.until_s"), "must not be before from_s");
                 }
                 Fault::CameraNoise {
-                    noise: mm(c.non_negative(&key("camera_noise.noise_mm"), noise_mm)),
+                    noise: mm(within(c, &key("camera_noise.noise_mm"), noise_mm, ranges::NOISE_MM, "mm")),
                     from_s,
                     until_s,
                 }
             }
             FaultFile::ProtectiveStop { arm: a, at_s } => Fault::ProtectiveStop {
                 arm: arm(a),
-                at_s: c.non_negative(&key("protective_stop.at_s"), at_s),
+                at_s: within(c, &key("protective_stop.at_s"), at_s, t, "s"),
             },
         };
         cfg.faults.push(fault);
     }
 
-    let expect = file.expect.as_ref().map(|e| expect(e, &mut c));
+    let expect = file.expect.as_ref().map(|e| expect(e, c));
     let substitutions = file
         .substitutions
         .as_ref()
-        .map(|s| substitutions(s, dir, &mut c));
+        .and_then(|s| substitutions(s, dir, c));
     let plugins: Vec<PathBuf> = file.plugins.iter().map(|p| dir.join(p)).collect();
     let tree = file.tree.as_ref().map(|t| dir.join(t));
 
-    if c.problems.is_empty()
+    // The simulator's own consistency checks (the plate on the table, ...), once every value
+    // is in range.
+    if read_cleanly
+        && c.problems.is_empty()
         && let Err(hoist_sim::SimError::Config { field, reason }) = cfg.validate()
     {
-        c.fail(sim_field_key(&field), reason);
+        let (key, reason) = sim_field_key(&field, file, reason);
+        c.fail(&key, reason);
     }
     if !c.problems.is_empty() {
-        return (None, c);
+        return None;
     }
-    let scenario = Scenario {
+    Some(Scenario {
         name: file.name.clone(),
         source: None,
         tree,
         sim: cfg,
-        planner,
+        planner: file.planner.clone(),
         expect,
-        substitutions: substitutions.flatten(),
+        substitutions,
         plugins,
         time_limit_s,
-    };
-    (Some(scenario), c)
+        file: file.clone(),
+    })
 }
 
-/// Map the simulator's own field names to scenario keys.
-fn sim_field_key(field: &str) -> String {
-    match field {
-        "plate.center" => "plate.center_mm".to_owned(),
-        "plate.h" => "plate.h_mm".to_owned(),
-        "plate.l" => "plate.l_mm".to_owned(),
-        "plate.w" => "plate.w_mm".to_owned(),
-        "sim.dt" => "sim.rate_hz".to_owned(),
-        other => other.to_owned(),
-    }
+/// The scenario key of a simulator field, and the reason as the file's author reads it: a
+/// plate placed by default (no `center_mm` in the file) that misses the table is the plate's
+/// size or the pin's position, not a `center_mm` the file does not have.
+fn sim_field_key(field: &str, file: &ScenarioFile, reason: String) -> (String, String) {
+    let key = match field {
+        "plate.center" if file.plate.center_mm.is_none() => {
+            return (
+                "plate".to_owned(),
+                format!(
+                    "placed by default (under the pulley pin, beside the table's far edge), {}: check h_mm, l_mm, w_mm, pulley.pin_mm and table, or give center_mm",
+                    reason.replace("the plate at", "its centre at")
+                ),
+            );
+        }
+        "plate.center" => "plate.center_mm",
+        "plate.h" => "plate.h_mm",
+        "plate.l" => "plate.l_mm",
+        "plate.w" => "plate.w_mm",
+        "sim.dt" => "sim.rate_hz",
+        other => other,
+    };
+    (key.to_owned(), reason)
 }
 
 fn expect(v: &Value, c: &mut Checks) -> Expect {
@@ -465,15 +416,15 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
         match key.as_str() {
             "status" => match val.as_str() {
                 Some(s @ ("success" | "failure")) => e.status = Some(s.to_owned()),
-                _ => c.fail(path, format!("must be success or failure, got {val}")),
+                _ => c.fail(&path, format!("must be success or failure, got {val}")),
             },
             "flipped" => match val.as_bool() {
                 Some(b) => e.flipped = Some(b),
-                None => c.fail(path, format!("must be true or false, got {val}")),
+                None => c.fail(&path, format!("must be true or false, got {val}")),
             },
             "failure" => {
                 let Value::Object(f) = val else {
-                    c.fail(path, "must be {node: NAME, reason: TEXT}");
+                    c.fail(&path, "must be {node: NAME, reason: TEXT}");
                     continue;
                 };
                 let mut fe = FailureExpect::default();
@@ -482,10 +433,10 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
                         ("node", Some(s)) => fe.node = Some(s.to_owned()),
                         ("reason", Some(s)) => fe.reason = Some(s.to_owned()),
                         ("node" | "reason", None) => {
-                            c.fail(format!("{path}.{k}"), "must be a string")
+                            c.fail(&format!("{path}.{k}"), "must be a string")
                         }
                         _ => c.fail(
-                            format!("{path}.{k}"),
+                            &format!("{path}.{k}"),
                             "unknown key (expected node or reason)",
                         ),
                     }
@@ -494,7 +445,7 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
             }
             "nodes" => {
                 let Value::Object(nodes) = val else {
-                    c.fail(path, "must map node names to statuses");
+                    c.fail(&path, "must map node names to statuses");
                     continue;
                 };
                 for (name, status) in nodes {
@@ -503,7 +454,7 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
                             e.nodes.push((name.clone(), s))
                         }
                         _ => c.fail(
-                            format!("{path}.{name}"),
+                            &format!("{path}.{name}"),
                             format!("must be one of {}, got {status}", NODE_STATUSES.join(", ")),
                         ),
                     }
@@ -513,7 +464,7 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
                 let root = field.split('.').next().unwrap_or_default();
                 if !REPORT_ROOTS.contains(&root) {
                     c.fail(
-                        path,
+                        &path,
                         format!(
                             "unknown check: expected status, flipped, failure, nodes or a report field under {}",
                             REPORT_ROOTS.join(", ")
@@ -523,7 +474,7 @@ fn expect(v: &Value, c: &mut Checks) -> Expect {
                 }
                 match bound(val) {
                     Ok(b) => e.fields.push((field.to_owned(), b)),
-                    Err(m) => c.fail(path, m),
+                    Err(m) => c.fail(&path, m),
                 }
             }
         }
@@ -566,7 +517,7 @@ fn substitutions(v: &Value, dir: &Path, c: &mut Checks) -> Option<Substitutions>
             for k in map.keys() {
                 if k != "TestNodeConfigs" && k != "SubstitutionRules" {
                     c.fail(
-                        format!("substitutions.{k}"),
+                        &format!("substitutions.{k}"),
                         "unknown key (BehaviorTree.CPP rules have TestNodeConfigs and SubstitutionRules)",
                     );
                 }

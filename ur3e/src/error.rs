@@ -31,13 +31,9 @@ pub enum Ur3eError {
     Gripper { endpoint: String, reason: String },
     #[error("{arm} arm: not ready for motion: {reason}")]
     Preflight { arm: ArmId, reason: String },
-    #[error("{file}:{line}:{column}: {message}")]
-    RobotFile {
-        file: String,
-        line: u64,
-        column: u64,
-        message: String,
-    },
+    /// Every problem of a robot file, one per line.
+    #[error("{0}")]
+    RobotFile(hoist_config::Problems),
     #[error("{source_name}: {reason}")]
     Cloud { source_name: String, reason: String },
 }

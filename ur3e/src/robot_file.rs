@@ -1,8 +1,10 @@
 //! The robot file: where the two controllers are and how far hoist may drive them.
 //!
-//! YAML, millimetres and degrees with the unit in the key, parsed strictly with serde-saphyr
-//! (unknown keys are errors; every error names the file, line and column). Parsing gives a
-//! [`RobotFileDoc`] with positions; [`RobotFile::load`] checks it and converts it to SI.
+//! YAML, millimetres and degrees with the unit in the key. [`RobotFileDoc`] is the file as
+//! written (its serde types are the one description of its keys, types and defaults);
+//! [`RobotFile::load`] reads it with hoist-config — every problem at once, wrong types,
+//! unknown keys, non-finite and out-of-range values alike, each `FILE:LINE:COL: key: message` —
+//! and converts it to SI. The ranges are in [`ranges`].
 //!
 //! ```yaml
 //! arms:
@@ -27,9 +29,9 @@ use std::net::{IpAddr, SocketAddr};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+use hoist_config::{Checks, Document, Problems};
 use nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion};
-use serde::Deserialize;
-use serde_saphyr::Spanned;
+use serde::{Deserialize, Serialize};
 
 use hoist_robot::{ArmId, Joints};
 
@@ -38,8 +40,36 @@ use crate::fake::Ports;
 use crate::robotiq::Calibration;
 use crate::script::ControlProgramParams;
 
+/// The physical range of every numeric key: (low, high, unit). Out of range is an error naming
+/// the key.
+pub mod ranges {
+    /// An arm base or the camera from the world origin, per axis (mm): the cell is a few metres.
+    pub const WORLD_MM: (f64, f64, &str) = (-10_000.0, 10_000.0, "mm");
+    /// The TCP from the flange, per axis (mm): a gripper and its fingers.
+    pub const TCP_MM: (f64, f64, &str) = (-1_000.0, 1_000.0, "mm");
+    /// Roll, pitch, yaw (deg).
+    pub const ANGLE_DEG: (f64, f64, &str) = (-360.0, 360.0, "°");
+    /// A joint angle (deg): the UR3e's joints turn ±360°.
+    pub const JOINT_DEG: (f64, f64, &str) = (-360.0, 360.0, "°");
+    /// `q_tolerance_deg`, above 0.
+    pub const Q_TOLERANCE_DEG: (f64, f64, &str) = (0.0, 180.0, "°");
+    /// `joint_speed_limit_deg_s`, above 0: the UR3e's wrists reach 360°/s, its other joints
+    /// 180°/s.
+    pub const JOINT_SPEED_DEG_S: (f64, f64, &str) = (0.0, 360.0, "°/s");
+    /// `tcp_force_limit_n`, above 0.
+    pub const TCP_FORCE_N: (f64, f64, &str) = (0.0, 500.0, "N");
+    /// Robotiq position counts.
+    pub const GRIPPER_COUNTS: (f64, f64, &str) = (0.0, 255.0, "");
+    /// `watchdog_ms` and `stream_timeout_ms`: 2 to 500 RTDE cycles.
+    pub const WATCHDOG_MS: (f64, f64, &str) = (4.0, 1000.0, "ms");
+    /// `connect_timeout_ms`, `initial_backoff_ms`, `max_backoff_ms`.
+    pub const WAIT_MS: (u64, u64) = (1, 600_000);
+    /// `reconnect.attempts`.
+    pub const ATTEMPTS: (u32, u32) = (0, 1000);
+}
+
 /// A pose in a file: position (mm) and roll-pitch-yaw (deg, about fixed x, y, z).
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PoseDoc {
     pub xyz_mm: [f64; 3],
@@ -58,7 +88,7 @@ impl PoseDoc {
     }
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct GripperDoc {
     #[serde(default)]
@@ -68,10 +98,11 @@ pub struct GripperDoc {
     pub activate: Option<bool>,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArmDoc {
-    pub host: Spanned<String>,
+    pub host: String,
+    /// Added to every standard port (default 0).
     #[serde(default)]
     pub port_offset: u16,
     /// Explicit ports (all five), instead of standard + offset.
@@ -81,63 +112,73 @@ pub struct ArmDoc {
     #[serde(default)]
     pub tcp: Option<PoseDoc>,
     #[serde(default)]
-    pub expected_q_deg: Option<Spanned<[f64; 6]>>,
+    pub expected_q_deg: Option<[f64; 6]>,
+    /// Default 5°.
     #[serde(default)]
-    pub q_tolerance_deg: Option<Spanned<f64>>,
+    pub q_tolerance_deg: Option<f64>,
+    /// Default: the UR3e's own limits.
     #[serde(default)]
-    pub joint_speed_limit_deg_s: Option<Spanned<f64>>,
+    pub joint_speed_limit_deg_s: Option<f64>,
+    /// Default 30 N.
     #[serde(default)]
-    pub tcp_force_limit_n: Option<Spanned<f64>>,
+    pub tcp_force_limit_n: Option<f64>,
     #[serde(default)]
     pub gripper: Option<GripperDoc>,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArmsDoc {
     pub left: ArmDoc,
     pub right: ArmDoc,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields, rename_all = "lowercase")]
 pub enum CloudSourceDoc {
     /// A directory of `.ply`/`.pcd` frames, read in name order.
     Dir(PathBuf),
     /// `host:port` of a TCP point-cloud stream (see `crate::cloud::stream`).
-    Tcp(Spanned<String>),
+    Tcp(String),
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
 pub enum Unit {
     M,
     Mm,
 }
 
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraDoc {
     pub source: CloudSourceDoc,
+    /// Default m.
     #[serde(default)]
     pub unit: Option<Unit>,
     /// World ← camera, row-major 4×4, translation column in mm.
-    pub world_from_camera_mm: Spanned<[[f64; 4]; 4]>,
+    pub world_from_camera_mm: [[f64; 4]; 4],
 }
 
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ReconnectDoc {
+    /// Default 5.
     pub attempts: Option<u32>,
+    /// Default 100 ms.
     pub initial_backoff_ms: Option<u64>,
+    /// Default 2000 ms.
     pub max_backoff_ms: Option<u64>,
 }
 
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SettingsDoc {
-    pub watchdog_ms: Option<Spanned<f64>>,
-    pub stream_timeout_ms: Option<Spanned<f64>>,
+    /// Default 100 ms.
+    pub watchdog_ms: Option<f64>,
+    /// Default 20 ms.
+    pub stream_timeout_ms: Option<f64>,
+    /// Default 2000 ms.
     pub connect_timeout_ms: Option<u64>,
     /// Power on and release the brakes through the dashboard if the arm is off (default
     /// false: an operator does it at the teach pendant).
@@ -146,7 +187,7 @@ pub struct SettingsDoc {
 }
 
 /// The file as written.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotFileDoc {
     pub arms: ArmsDoc,
@@ -253,209 +294,210 @@ impl RobotFile {
         &self.arms[id.index()]
     }
 
-    /// Read and check `path`.
+    /// Read and check `path` (a regular file of at most `hoist_config::limits::MAX_FILE_BYTES`).
     pub fn load(path: &Path) -> Result<RobotFile, Ur3eError> {
-        let text = std::fs::read_to_string(path).map_err(|e| Ur3eError::RobotFile {
-            file: path.display().to_string(),
-            line: 0,
-            column: 0,
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = hoist_config::read_text(path)
+            .map_err(|p| Ur3eError::RobotFile(Problems(vec![p])))?;
         RobotFile::parse(&text, path)
     }
 
     /// Parse and check `text` (`path` names it in errors; relative camera directories are
-    /// relative to its folder).
+    /// relative to its folder). Every problem is reported at once.
     pub fn parse(text: &str, path: &Path) -> Result<RobotFile, Ur3eError> {
-        let file = path.display().to_string();
-        let doc: RobotFileDoc = serde_saphyr::from_str(text).map_err(|e| {
-            let (line, column) = e.location().map_or((0, 0), |l| (l.line(), l.column()));
-            // The rendered error repeats the position and a snippet; keep its first line.
-            let message = e.to_string();
-            let message = message.lines().next().unwrap_or("").to_owned();
-            Ur3eError::RobotFile {
-                file: file.clone(),
-                line,
-                column,
-                message,
-            }
-        })?;
-        let err = |loc: &serde_saphyr::Location, message: String| Ur3eError::RobotFile {
-            file: file.clone(),
-            line: loc.line(),
-            column: loc.column(),
-            message,
-        };
-        let arm = |id: ArmId, d: &ArmDoc| -> Result<ArmConfig, Ur3eError> {
-            let host: IpAddr = d.host.value.parse().map_err(|_| {
-                err(
-                    &d.host.referenced,
-                    format!("arms.{id}.host: '{}' is not an IP address", d.host.value),
-                )
-            })?;
-            let ports = match d.ports {
-                Some(p) => p,
-                None => Ports::with_offset(d.port_offset)
-                    .map_err(|e| err(&d.host.referenced, format!("arms.{id}.port_offset: {e}")))?,
-            };
-            let mut c = ArmConfig::new(id, host, ports);
-            c.base = d.base.isometry();
-            if let Some(t) = d.tcp {
-                c.tcp = t.isometry();
-            }
-            if let Some(q) = &d.expected_q_deg {
-                c.expected_q = Some(q.value.map(f64::to_radians));
-            }
-            if let Some(t) = &d.q_tolerance_deg {
-                if !(t.value > 0.0 && t.value <= 180.0) {
-                    return Err(err(
-                        &t.referenced,
-                        format!("arms.{id}.q_tolerance_deg: {} is not in (0, 180]", t.value),
-                    ));
-                }
-                c.q_tolerance_rad = t.value.to_radians();
-            }
-            if let Some(v) = &d.joint_speed_limit_deg_s {
-                if !(v.value > 0.0 && v.value <= 360.0) {
-                    return Err(err(
-                        &v.referenced,
-                        format!(
-                            "arms.{id}.joint_speed_limit_deg_s: {} is not in (0, 360] (the UR3e's wrists reach 360°/s, its other joints 180°/s)",
-                            v.value
-                        ),
-                    ));
-                }
-                let lim = v.value.to_radians();
-                c.joint_speed_limit = hoist_robot::ur3e::MAX_JOINT_SPEED.map(|m| m.min(lim));
-            }
-            if let Some(f) = &d.tcp_force_limit_n {
-                if !(f.value > 0.0 && f.value <= 500.0) {
-                    return Err(err(
-                        &f.referenced,
-                        format!(
-                            "arms.{id}.tcp_force_limit_n: {} is not in (0, 500]",
-                            f.value
-                        ),
-                    ));
-                }
-                c.tcp_force_limit_n = f.value;
-            }
-            if let Some(g) = &d.gripper {
-                if let Some(cal) = g.calibration {
-                    if !(cal.open_counts >= 0.0
-                        && cal.closed_counts <= 255.0
-                        && cal.open_counts < cal.closed_counts)
-                    {
-                        return Err(err(
-                            &d.host.referenced,
-                            format!(
-                                "arms.{id}.gripper.calibration: need 0 <= open_counts < closed_counts <= 255, got {} and {}",
-                                cal.open_counts, cal.closed_counts
-                            ),
-                        ));
-                    }
-                    c.gripper_calibration = cal;
-                }
-                c.gripper_activate = g.activate.unwrap_or(true);
-            }
-            Ok(c)
-        };
-        let arms = [
-            arm(ArmId::Left, &doc.arms.left)?,
-            arm(ArmId::Right, &doc.arms.right)?,
-        ];
-        if arms[0].host == arms[1].host && arms[0].ports.rtde == arms[1].ports.rtde {
-            return Err(err(
-                &doc.arms.right.host.referenced,
-                "arms.right: same host and ports as arms.left; give each controller its own address or port_offset".into(),
-            ));
+        let doc = Document::parse(text, &path.display().to_string()).map_err(Ur3eError::RobotFile)?;
+        let reading = doc.read::<RobotFileDoc>();
+        let mut c = Checks::new(&doc, &reading.placeholders);
+        let file = reading.value.map(|d| check(&d, path, &mut c));
+        let mut problems = reading.problems;
+        problems.extend(c.problems);
+        match file {
+            Some(Some(f)) if problems.is_empty() => Ok(f),
+            _ => Err(Ur3eError::RobotFile(doc.sorted(problems))),
         }
-        let camera = match &doc.camera {
-            None => None,
-            Some(c) => {
-                let source = match &c.source {
-                    CloudSourceDoc::Dir(d) => CloudSourceConfig::Dir(if d.is_relative() {
-                        path.parent().unwrap_or(Path::new(".")).join(d)
-                    } else {
-                        d.clone()
-                    }),
-                    CloudSourceDoc::Tcp(a) => {
-                        CloudSourceConfig::Tcp(a.value.parse().map_err(|_| {
-                            err(
-                                &a.referenced,
-                                format!("camera.source.tcp: '{}' is not host:port", a.value),
-                            )
-                        })?)
-                    }
-                };
-                let m = &c.world_from_camera_mm.value;
-                let mut mat = Matrix4::from_fn(|r, k| m[r][k]);
-                for r in 0..3 {
-                    mat[(r, 3)] /= 1000.0;
-                }
-                let rot = mat.fixed_view::<3, 3>(0, 0).into_owned();
-                let orth = (rot.transpose() * rot - nalgebra::Matrix3::identity()).norm();
-                if orth > 1e-3 || (m[3] != [0.0, 0.0, 0.0, 1.0]) || rot.determinant() < 0.0 {
-                    return Err(err(
-                        &c.world_from_camera_mm.referenced,
-                        "camera.world_from_camera_mm: not a rigid transform (rotation block must be orthonormal with determinant 1, last row [0, 0, 0, 1])".into(),
-                    ));
-                }
-                Some(CameraConfig {
-                    source,
-                    scale_to_m: match c.unit.unwrap_or(Unit::M) {
-                        Unit::M => 1.0,
-                        Unit::Mm => 0.001,
-                    },
-                    world_from_camera: mat,
-                })
-            }
-        };
-        let mut settings = Settings::default();
-        if let Some(s) = &doc.settings {
-            if let Some(w) = &s.watchdog_ms {
-                if !(w.value >= 4.0 && w.value <= 1000.0) {
-                    return Err(err(
-                        &w.referenced,
-                        format!("settings.watchdog_ms: {} is not in [4, 1000]", w.value),
-                    ));
-                }
-                settings.control.watchdog_s = w.value / 1000.0;
-                // The controller's RTDE watchdog backs the program's up at twice its time.
-                settings.control.watchdog_min_hz = 1.0 / (2.0 * settings.control.watchdog_s);
-            }
-            if let Some(t) = &s.stream_timeout_ms {
-                if !(t.value >= 4.0 && t.value <= 1000.0) {
-                    return Err(err(
-                        &t.referenced,
-                        format!(
-                            "settings.stream_timeout_ms: {} is not in [4, 1000]",
-                            t.value
-                        ),
-                    ));
-                }
-                settings.stream_timeout = Duration::from_secs_f64(t.value / 1000.0);
-            }
-            if let Some(c) = s.connect_timeout_ms {
-                settings.connect_timeout = Duration::from_millis(c.max(1));
-            }
-            settings.power_on = s.power_on.unwrap_or(false);
-            if let Some(r) = &s.reconnect {
-                settings.reconnect_attempts = r.attempts.unwrap_or(settings.reconnect_attempts);
-                if let Some(ms) = r.initial_backoff_ms {
-                    settings.initial_backoff = Duration::from_millis(ms);
-                }
-                if let Some(ms) = r.max_backoff_ms {
-                    settings.max_backoff = Duration::from_millis(ms);
-                }
-            }
-        }
-        Ok(RobotFile {
-            arms,
-            camera,
-            settings,
-        })
     }
+}
+
+fn range(c: &mut Checks, key: &str, v: f64, (lo, hi, unit): (f64, f64, &str)) -> f64 {
+    c.range(key, v, lo, hi, unit)
+}
+
+fn above(c: &mut Checks, key: &str, v: f64, (lo, hi, unit): (f64, f64, &str)) -> f64 {
+    c.above(key, v, lo, hi, unit)
+}
+
+fn pose(c: &mut Checks, key: &str, p: &PoseDoc, xyz: (f64, f64, &str)) -> Isometry3<f64> {
+    c.each(&format!("{key}.xyz_mm"), p.xyz_mm, xyz.0, xyz.1, xyz.2);
+    let a = ranges::ANGLE_DEG;
+    c.each(&format!("{key}.rpy_deg"), p.rpy_deg, a.0, a.1, a.2);
+    p.isometry()
+}
+
+fn wait_ms(c: &mut Checks, key: &str, ms: u64) -> Duration {
+    let (lo, hi) = ranges::WAIT_MS;
+    if !(lo..=hi).contains(&ms) {
+        c.fail(key, format!("must be from {lo} to {hi} ms, got {ms}"));
+    }
+    Duration::from_millis(ms)
+}
+
+/// One arm, checked; `None` if it cannot be built (the problem is in `c`).
+fn arm(id: ArmId, d: &ArmDoc, c: &mut Checks) -> Option<ArmConfig> {
+    let key = |k: &str| format!("arms.{id}.{k}");
+    let host = d.host.trim().parse::<IpAddr>();
+    if host.is_err() {
+        c.fail(&key("host"), format!("'{}' is not an IP address", d.host));
+    }
+    let ports = match d.ports {
+        Some(p) => {
+            let all = [p.rtde, p.secondary, p.realtime, p.dashboard, p.gripper];
+            if all.contains(&0) {
+                c.fail(&key("ports"), "port 0 is not a port");
+            }
+            Some(p)
+        }
+        None => Ports::with_offset(d.port_offset)
+            .map_err(|e| c.fail(&key("port_offset"), e))
+            .ok(),
+    };
+    let base = pose(c, &key("base"), &d.base, ranges::WORLD_MM);
+    let tcp = d.tcp.map(|t| pose(c, &key("tcp"), &t, ranges::TCP_MM));
+    let j = ranges::JOINT_DEG;
+    let expected_q = d
+        .expected_q_deg
+        .map(|q| c.each(&key("expected_q_deg"), q, j.0, j.1, j.2).map(f64::to_radians));
+    let (host, ports) = (host.ok()?, ports?);
+    let mut a = ArmConfig::new(id, host, ports);
+    a.base = base;
+    if let Some(t) = tcp {
+        a.tcp = t;
+    }
+    a.expected_q = expected_q;
+    if let Some(t) = d.q_tolerance_deg {
+        a.q_tolerance_rad = above(c, &key("q_tolerance_deg"), t, ranges::Q_TOLERANCE_DEG).to_radians();
+    }
+    if let Some(v) = d.joint_speed_limit_deg_s {
+        let lim = above(c, &key("joint_speed_limit_deg_s"), v, ranges::JOINT_SPEED_DEG_S).to_radians();
+        a.joint_speed_limit = hoist_robot::ur3e::MAX_JOINT_SPEED.map(|m| m.min(lim));
+    }
+    if let Some(f) = d.tcp_force_limit_n {
+        a.tcp_force_limit_n = above(c, &key("tcp_force_limit_n"), f, ranges::TCP_FORCE_N);
+    }
+    if let Some(g) = &d.gripper {
+        if let Some(cal) = g.calibration {
+            let k = key("gripper.calibration");
+            let open = range(c, &format!("{k}.open_counts"), cal.open_counts, ranges::GRIPPER_COUNTS);
+            let closed = range(c, &format!("{k}.closed_counts"), cal.closed_counts, ranges::GRIPPER_COUNTS);
+            if open >= closed {
+                c.fail(&k, format!("open_counts ({open}) must be below closed_counts ({closed})"));
+            }
+            a.gripper_calibration = cal;
+        }
+        a.gripper_activate = g.activate.unwrap_or(true);
+    }
+    Some(a)
+}
+
+/// The whole file, checked and in SI; `None` if a part cannot be built.
+fn check(doc: &RobotFileDoc, path: &Path, c: &mut Checks) -> Option<RobotFile> {
+    let left = arm(ArmId::Left, &doc.arms.left, c);
+    let right = arm(ArmId::Right, &doc.arms.right, c);
+    if let (Some(l), Some(r)) = (&left, &right)
+        && l.host == r.host
+        && l.ports.rtde == r.ports.rtde
+    {
+        c.fail(
+            "arms.right",
+            "same host and ports as arms.left; give each controller its own address or port_offset",
+        );
+    }
+    let camera = doc.camera.as_ref().and_then(|cam| camera(cam, path, c));
+    let mut settings = Settings::default();
+    if let Some(s) = &doc.settings {
+        if let Some(w) = s.watchdog_ms {
+            let w = range(c, "settings.watchdog_ms", w, ranges::WATCHDOG_MS);
+            settings.control.watchdog_s = w / 1000.0;
+            // The controller's RTDE watchdog backs the program's up at twice its time.
+            settings.control.watchdog_min_hz = 1.0 / (2.0 * settings.control.watchdog_s);
+        }
+        if let Some(t) = s.stream_timeout_ms {
+            let t = range(c, "settings.stream_timeout_ms", t, ranges::WATCHDOG_MS);
+            settings.stream_timeout = Duration::from_secs_f64(t / 1000.0);
+        }
+        if let Some(ms) = s.connect_timeout_ms {
+            settings.connect_timeout = wait_ms(c, "settings.connect_timeout_ms", ms);
+        }
+        settings.power_on = s.power_on.unwrap_or(false);
+        if let Some(r) = &s.reconnect {
+            if let Some(n) = r.attempts {
+                let (lo, hi) = ranges::ATTEMPTS;
+                if !(lo..=hi).contains(&n) {
+                    c.fail(
+                        "settings.reconnect.attempts",
+                        format!("must be from {lo} to {hi}, got {n}"),
+                    );
+                }
+                settings.reconnect_attempts = n;
+            }
+            if let Some(ms) = r.initial_backoff_ms {
+                settings.initial_backoff = wait_ms(c, "settings.reconnect.initial_backoff_ms", ms);
+            }
+            if let Some(ms) = r.max_backoff_ms {
+                settings.max_backoff = wait_ms(c, "settings.reconnect.max_backoff_ms", ms);
+            }
+            if settings.max_backoff < settings.initial_backoff {
+                c.fail(
+                    "settings.reconnect.max_backoff_ms",
+                    "must not be below initial_backoff_ms",
+                );
+            }
+        }
+    }
+    Some(RobotFile {
+        arms: [left?, right?],
+        camera,
+        settings,
+    })
+}
+
+fn camera(c_doc: &CameraDoc, path: &Path, c: &mut Checks) -> Option<CameraConfig> {
+    let source = match &c_doc.source {
+        CloudSourceDoc::Dir(d) => CloudSourceConfig::Dir(if d.is_relative() {
+            path.parent().unwrap_or(Path::new(".")).join(d)
+        } else {
+            d.clone()
+        }),
+        CloudSourceDoc::Tcp(a) => match a.trim().parse() {
+            Ok(addr) => CloudSourceConfig::Tcp(addr),
+            Err(_) => {
+                c.fail("camera.source.tcp", format!("'{a}' is not host:port"));
+                return None;
+            }
+        },
+    };
+    let m = &c_doc.world_from_camera_mm;
+    let key = "camera.world_from_camera_mm";
+    let w = ranges::WORLD_MM;
+    c.each(key, [m[0][3], m[1][3], m[2][3]], w.0, w.1, w.2);
+    let mut mat = Matrix4::from_fn(|r, k| m[r][k]);
+    for r in 0..3 {
+        mat[(r, 3)] /= 1000.0;
+    }
+    let rot = mat.fixed_view::<3, 3>(0, 0).into_owned();
+    let orth = (rot.transpose() * rot - nalgebra::Matrix3::identity()).norm();
+    if !(orth <= 1e-3) || m[3] != [0.0, 0.0, 0.0, 1.0] || !(rot.determinant() > 0.0) {
+        c.fail(
+            key,
+            "not a rigid transform (rotation block must be orthonormal with determinant 1, last row [0, 0, 0, 1])",
+        );
+    }
+    Some(CameraConfig {
+        source,
+        scale_to_m: match c_doc.unit.unwrap_or(Unit::M) {
+            Unit::M => 1.0,
+            Unit::Mm => 0.001,
+        },
+        world_from_camera: mat,
+    })
 }
 
 #[cfg(test)]
@@ -485,30 +527,57 @@ mod tests {
         assert!(f.camera.is_some());
     }
 
-    fn error(text: &str) -> (u64, u64, String) {
+    fn errors(text: &str) -> Vec<String> {
         match RobotFile::parse(text, Path::new("r.yaml")).unwrap_err() {
-            Ur3eError::RobotFile {
-                line,
-                column,
-                message,
-                ..
-            } => (line, column, message),
+            Ur3eError::RobotFile(p) => p.iter().map(ToString::to_string).collect(),
             other => panic!("{other}"),
         }
     }
 
     #[test]
+    fn non_finite_and_out_of_range_values_are_all_refused() {
+        // Issue 16, case 1: NaN and infinite poses were accepted and planned against.
+        let text = MINIMAL
+            .replace("xyz_mm: [0, 258.5, 1610.5]", "xyz_mm: [.nan, 258.5, 1610.5]")
+            .replace("rpy_deg: [135, 0, 0]", "rpy_deg: [.inf, 0, 0]")
+            + "    tcp: {xyz_mm: [0, .nan, 174]}\n    q_tolerance_deg: 1e9\nsettings: {watchdog_ms: 0, reconnect: {attempts: -1}}\n";
+        let e = errors(&text);
+        assert_eq!(
+            e,
+            [
+                "r.yaml:4:21: arms.left.base.xyz_mm[0]: is NaN (not a number): a finite number is needed",
+                "r.yaml:8:51: arms.right.base.rpy_deg[0]: is infinite: a finite number is needed",
+                "r.yaml:9:23: arms.right.tcp.xyz_mm[1]: is NaN (not a number): a finite number is needed",
+                "r.yaml:10:22: arms.right.q_tolerance_deg: must be above 0 and at most 180°, got 1e9",
+                "r.yaml:11:25: settings.watchdog_ms: must be from 4 to 1000 ms, got 0",
+                "r.yaml:11:50: settings.reconnect.attempts: must be a whole number from 0 to 4294967295, got -1",
+            ]
+        );
+        let huge = MINIMAL.replace("xyz_mm: [0, 258.5, 1610.5]", "xyz_mm: [1e155, 258.5, 1610.5]");
+        assert_eq!(
+            errors(&huge),
+            ["r.yaml:4:20: arms.left.base.xyz_mm: every value must be from -10000 to 10000 mm, got 1e155"]
+        );
+    }
+
+    #[test]
     fn errors_name_line_and_column() {
-        let (line, _, msg) = error(&MINIMAL.replace("port_offset: 100", "port_ofset: 100"));
-        assert_eq!(line, 7, "{msg}");
-        assert!(msg.contains("port_ofset"), "{msg}");
-        let (line, col, msg) =
-            error(&MINIMAL.replace("host: 127.0.0.1\n    port", "host: robot-b\n    port"));
-        assert_eq!((line, col), (6, 11), "{msg}");
-        assert!(msg.contains("not an IP address"), "{msg}");
-        let (line, _, msg) = error(&(MINIMAL.to_owned() + "    tcp_force_limit_n: -3\n"));
-        assert_eq!(line, 9, "{msg}");
-        let (_, _, msg) = error(&MINIMAL.replace("port_offset: 100", "port_offset: 0"));
-        assert!(msg.contains("same host and ports"), "{msg}");
+        let e = errors(&MINIMAL.replace("port_offset: 100", "port_ofset: 100"));
+        assert_eq!(
+            e,
+            [
+                "r.yaml:6:5: arms.right: same host and ports as arms.left; give each controller its own address or port_offset",
+                "r.yaml:7:5: arms.right.port_ofset: unknown key; did you mean `port_offset`?",
+            ]
+        );
+        let e = errors(&MINIMAL.replace("host: 127.0.0.1\n    port", "host: robot-b\n    port"));
+        assert_eq!(e, ["r.yaml:6:11: arms.right.host: 'robot-b' is not an IP address"]);
+        let e = errors(&(MINIMAL.to_owned() + "    tcp_force_limit_n: -3\n"));
+        assert_eq!(
+            e,
+            ["r.yaml:9:24: arms.right.tcp_force_limit_n: must be above 0 and at most 500 N, got -3"]
+        );
+        let e = errors(&MINIMAL.replace("port_offset: 100", "port_offset: 0"));
+        assert!(e[0].contains("same host and ports"), "{e:?}");
     }
 }
