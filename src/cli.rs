@@ -38,6 +38,26 @@ pub enum Command {
     Experiment(ExperimentArgs),
     /// Real UR3e tools.
     Ur3e(Ur3eArgs),
+    /// Scenario files: `show` prints one resolved, every default filled in.
+    Scenario(ScenarioArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ScenarioArgs {
+    #[command(subcommand)]
+    pub what: ScenarioCommand,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum ScenarioCommand {
+    /// Print the scenario as the run will use it: every default filled in, in the file's
+    /// units (mm, deg, kg, N, s). Exit 2 with every problem of the file if it does not load.
+    Show {
+        file: PathBuf,
+        /// Override a scenario value first, e.g. `planner.threshold_deg=55`; repeatable.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
 }
 
 /// Where plugins come from, shared by every command that builds a registry.
@@ -52,6 +72,11 @@ pub struct PluginArgs {
     /// of `*.so`, loaded first.
     #[arg(long = "plugin", value_name = "LIB")]
     pub plugins: Vec<PathBuf>,
+    /// Let a scenario's `plugins:` list load the libraries at PATH (a library, or a directory
+    /// and everything under it); repeatable. Loading a plugin runs its code, so a scenario may
+    /// load only what the command line allows: this, `--plugin` or `HOIST_PLUGIN_PATH`.
+    #[arg(long = "allow-plugin", value_name = "PATH")]
+    pub allow_plugins: Vec<PathBuf>,
     /// Do not register the crane skills linked into hoist; take them from a plugin instead
     /// (`--plugin target/release/libhoist_skills.so`).
     #[arg(long)]

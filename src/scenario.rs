@@ -108,7 +108,8 @@ pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/plywood.yaml");
 /// Read and load `path` (a regular file of at most `hoist_config::limits::MAX_FILE_BYTES`),
 /// with `--set` overrides applied before validation.
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
-    let source = hoist_config::read_text(path).map_err(|p| ScenarioError::Invalid(Problems(vec![p])))?;
+    let source =
+        hoist_config::read_text(path).map_err(|p| ScenarioError::Invalid(Problems(vec![p])))?;
     let dir = path.parent().unwrap_or(Path::new("."));
     let mut s = load_str(&source, path, dir, overrides)?;
     s.source = Some(path.to_owned());

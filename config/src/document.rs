@@ -274,7 +274,9 @@ impl Document {
                         .filter(|(k, _)| {
                             let k = k.key_text();
                             rest == k
-                                || rest.strip_prefix(k).is_some_and(|r| r.starts_with(['.', '[']))
+                                || rest
+                                    .strip_prefix(k)
+                                    .is_some_and(|r| r.starts_with(['.', '[']))
                         })
                         .max_by_key(|(k, _)| k.key_text().len())?;
                     here = v;

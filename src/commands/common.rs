@@ -1,7 +1,7 @@
 //! Helpers shared by the commands: building the registry from the skill and plugin flags,
 //! printing load problems.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use hoist_engine::plugin::{self, LoadedPlugin, PluginError};
 use hoist_engine::{Diagnostics, Registry};
@@ -21,8 +21,26 @@ impl NodeSources {
     /// What a command's flags ask for: the linked-in crane skills unless
     /// `--no-builtin-skills`, and the plugins from `HOIST_PLUGIN_PATH`, then `scenario`'s
     /// `plugins:` list (paths already resolved against the scenario file), then `--plugin`.
+    ///
+    /// A scenario's entry loads only if the command line allows it (loading a plugin runs its
+    /// code, and a scenario file must not be able to run code on its own): the same library
+    /// given with `--plugin` or found through `HOIST_PLUGIN_PATH`, or one under an
+    /// `--allow-plugin` path.
     pub fn from_args(args: &PluginArgs, scenario: &[PathBuf]) -> Result<Self, PluginError> {
         let mut plugins = plugin::plugin_path_from_env()?;
+        let resolve = |p: &Path| p.canonicalize().unwrap_or_else(|_| p.to_owned());
+        let allowed: Vec<PathBuf> = plugins
+            .iter()
+            .chain(&args.plugins)
+            .chain(&args.allow_plugins)
+            .map(|p| resolve(p))
+            .collect();
+        for p in scenario {
+            let lib = resolve(p);
+            if !allowed.iter().any(|a| lib.starts_with(a)) {
+                return Err(PluginError::NotAllowed { path: p.clone() });
+            }
+        }
         plugins.extend(scenario.iter().cloned());
         plugins.extend(args.plugins.iter().cloned());
         Ok(NodeSources {

@@ -7,6 +7,7 @@ mod experiment;
 mod ik;
 mod nodes;
 mod run;
+mod scenario;
 mod sweep;
 pub mod test;
 pub mod tick;
@@ -29,5 +30,6 @@ pub fn dispatch(command: Command) -> Outcome {
         Command::Ik(args) => ik::run(&args),
         Command::Experiment(a) => experiment::run(&a),
         Command::Ur3e(args) => ur3e::run(args),
+        Command::Scenario(a) => scenario::run(&a),
     }
 }

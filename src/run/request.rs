@@ -70,8 +70,12 @@ impl RunResult {
 }
 
 /// Load the scenario and run; the report (`req.report`) and the trace (`req.trace`) are written
-/// whatever happens.
+/// whatever happens — unless they cannot be: output paths are checked before anything runs
+/// ([`check_outputs`]), and a refused one ends the run at once (exit 2) with nothing written.
 pub fn execute(req: &RunRequest) -> RunResult {
+    if let Err(message) = check_outputs(req) {
+        return RunResult::refused(&req.tree, Outcome::BadInput, message);
+    }
     let loaded = match &req.scenario {
         Some(p) => scenario::load(p, &req.overrides),
         None => scenario::load_default(&req.overrides),
@@ -207,6 +211,73 @@ fn load_rules(s: &Substitutions) -> Result<SubstitutionRules, Diagnostics> {
         Substitutions::Inline(v) => {
             SubstitutionRules::from_json(&v.to_string(), Path::new("scenario substitutions"))
         }
+    }
+}
+
+/// The files a run writes, checked before it starts: each must be writable, none may be one of
+/// the run's inputs (the tree, the scenario, the robot file, a plugin), and no two may be the
+/// same file. A path that does not exist yet is created empty (so a directory that is not
+/// there, or not writable, is found now and not after an hour of running).
+pub fn check_outputs(req: &RunRequest) -> Result<(), String> {
+    let outputs: Vec<(&str, &Path)> = [
+        ("--report", req.report.as_deref()),
+        ("--trace", req.trace.as_deref()),
+        ("--record", req.record.as_deref()),
+    ]
+    .into_iter()
+    .filter_map(|(flag, p)| p.map(|p| (flag, p)))
+    .collect();
+    let mut inputs: Vec<(String, &Path)> = vec![("the tree".into(), req.tree.as_path())];
+    if let Some(s) = &req.scenario {
+        inputs.push(("the scenario".into(), s));
+    }
+    if let BackendChoice::Ur3e { robot_file } = &req.backend {
+        inputs.push(("the robot file".into(), robot_file));
+    }
+    for p in &req.plugins.plugins {
+        inputs.push(("a plugin".into(), p));
+    }
+    for (i, (flag, path)) in outputs.iter().enumerate() {
+        let shown = path.display();
+        for (other, q) in &outputs[..i] {
+            if same_file(path, q) {
+                return Err(format!("{flag} {shown}: the same file as {other}"));
+            }
+        }
+        for (what, q) in &inputs {
+            if same_file(path, q) {
+                return Err(format!(
+                    "{flag} {shown}: is {what}, an input of this run (it would be overwritten)"
+                ));
+            }
+        }
+        if path.is_dir() {
+            return Err(format!("{flag} {shown}: is a directory"));
+        }
+        std::fs::OpenOptions::new()
+            .append(true)
+            .create(true)
+            .open(path)
+            .map_err(|e| format!("{flag} {shown}: cannot write: {e}"))?;
+    }
+    Ok(())
+}
+
+/// Whether `a` and `b` name one file (resolving links and `..`; a file not there yet by its
+/// folder).
+fn same_file(a: &Path, b: &Path) -> bool {
+    let resolve = |p: &Path| {
+        p.canonicalize().ok().or_else(|| {
+            let dir = match p.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => Path::new("."),
+            };
+            Some(dir.canonicalize().ok()?.join(p.file_name()?))
+        })
+    };
+    match (resolve(a), resolve(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
     }
 }
 

@@ -74,12 +74,19 @@ pub fn run(
             return Err(RunError::Load(d));
         }
     };
+    // A trace that cannot be written costs the run its trace, not its report: the problem is
+    // a warning in the report.
+    let mut trace_warnings = Vec::new();
     let trace = Arc::new(Mutex::new(None));
     if let Some(p) = &opts.trace {
-        let f = File::create(p).map_err(|e| write_error(p, e))?;
-        *trace.lock().unwrap_or_else(|e| e.into_inner()) =
-            Some(TraceWriter::new(BufWriter::new(f)));
-        tree.add_observer(Box::new(SharedTrace(trace.clone())));
+        match File::create(p) {
+            Ok(f) => {
+                *trace.lock().unwrap_or_else(|e| e.into_inner()) =
+                    Some(TraceWriter::new(BufWriter::new(f)));
+                tree.add_observer(Box::new(SharedTrace(trace.clone())));
+            }
+            Err(e) => trace_warnings.push(format!("trace {}: {e}", p.display())),
+        }
     }
 
     let mut meter = Meter::start(session);
@@ -198,10 +205,14 @@ pub fn run(
         warnings: records.warnings,
         blackboard: tree.blackboard().root_json(),
     };
+    let mut report = report;
     if let Some(w) = trace.lock().unwrap_or_else(|e| e.into_inner()).take() {
         let p = opts.trace.clone().unwrap_or_default();
-        w.finish().map_err(|e| write_error(&p, e))?;
+        if let Err(e) = w.finish() {
+            trace_warnings.push(format!("trace {}: {e}", p.display()));
+        }
     }
+    report.warnings.extend(trace_warnings);
     Ok(RunOutcome { report, tree })
 }
 

@@ -30,7 +30,10 @@ pub fn resolved(s: &Scenario) -> ScenarioFile {
     p.mu_finger.get_or_insert(cfg.plate.mu_finger);
     p.com.get_or_insert(ComFile::Named(ComName::Center));
     p.hook.get_or_insert(HookFile::TopLeft);
-    let [cx, cy] = cfg.plate.center.unwrap_or_else(|| cfg.plate.default_center(layout));
+    let [cx, cy] = cfg
+        .plate
+        .center
+        .unwrap_or_else(|| cfg.plate.default_center(layout));
     p.center_mm.get_or_insert([mm(cx), mm(cy)]);
     let c = &cfg.crane;
     let q = f.pulley.get_or_insert_with(PulleyFile::default);
@@ -40,7 +43,8 @@ pub fn resolved(s: &Scenario) -> ScenarioFile {
     q.efficiency.get_or_insert(c.efficiency);
     q.guide_friction.get_or_insert(c.guide_friction);
     q.rope_diameter_mm.get_or_insert(mm(c.rope_diameter));
-    q.bridle_mm.get_or_insert(mm(c.bridle_len.unwrap_or(cfg.plate.l)));
+    q.bridle_mm
+        .get_or_insert(mm(c.bridle_len.unwrap_or(cfg.plate.l)));
     q.slack_mm.get_or_insert(mm(c.slack));
     q.hanging_mm.get_or_insert(mm(c.hanging.unwrap_or(
         layout.guide_sheave.z - layout.table.top_z + hoist_sim::config::DEFAULT_COILED_M,
@@ -52,7 +56,8 @@ pub fn resolved(s: &Scenario) -> ScenarioFile {
     let cam = f.camera.get_or_insert_with(CameraFile::default);
     cam.noise_mm.get_or_insert(mm(cfg.camera.noise));
     cam.dropout.get_or_insert(cfg.camera.dropout);
-    cam.position_mm.get_or_insert(point(&layout.camera.position));
+    cam.position_mm
+        .get_or_insert(point(&layout.camera.position));
     cam.look_at_mm.get_or_insert(point(&layout.camera.look_at));
     cam.fov_deg.get_or_insert(deg(layout.camera.fov_y));
     cam.width_px.get_or_insert(layout.camera.width_px);

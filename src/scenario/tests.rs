@@ -59,7 +59,10 @@ fn unknown_key_is_refused_with_its_path() {
     let p = syntax(load(&src));
     assert_eq!(p.at.line_col.map(|l| l.0), Some(4), "{p}");
     assert_eq!(p.key, "planner.treshold", "{p}");
-    assert_eq!(p.message, "unknown key; did you mean `threshold_deg`?", "{p}");
+    assert_eq!(
+        p.message, "unknown key; did you mean `threshold_deg`?",
+        "{p}"
+    );
     let top = syntax(load(&format!("{MINIMAL}plates: 1\n")));
     assert_eq!(top.key, "plates", "{top}");
 }
@@ -67,11 +70,17 @@ fn unknown_key_is_refused_with_its_path() {
 #[test]
 fn missing_plate_and_missing_plate_keys_are_named() {
     let p = syntax(load("planner: {threshold_deg: 50}\n"));
-    assert_eq!(p.to_string(), "t.yaml:1:1: plate: missing (a mapping is needed)");
+    assert_eq!(
+        p.to_string(),
+        "t.yaml:1:1: plate: missing (a mapping is needed)"
+    );
     let p = syntax(load(
         "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mu_table: 0.6, mu_finger: 0.3}\n",
     ));
-    assert_eq!(p.to_string(), "t.yaml:1:8: plate.mass_kg: missing (a number is needed)");
+    assert_eq!(
+        p.to_string(),
+        "t.yaml:1:8: plate.mass_kg: missing (a number is needed)"
+    );
 }
 
 #[test]
@@ -192,7 +201,9 @@ fn set_overrides_apply_before_validation() {
     let bad = lines(load_set(MINIMAL, &["planner.threshold_deg=120"]));
     assert_eq!(
         bad,
-        ["--set planner.threshold_deg=120: planner.threshold_deg: must be above 0 and below 90°, got 120"]
+        [
+            "--set planner.threshold_deg=120: planner.threshold_deg: must be above 0 and below 90°, got 120"
+        ]
     );
     let bad = lines(load_set(
         MINIMAL,
@@ -266,7 +277,10 @@ fn substitutions_path_or_inline() {
         Some(Substitutions::Inline(_))
     ));
     let bad = invalid(load(&format!("{MINIMAL}substitutions: {{Rules: {{}}}}\n")));
-    assert!(bad.iter().any(|p| p.key == "substitutions.Rules"), "{bad:?}");
+    assert!(
+        bad.iter().any(|p| p.key == "substitutions.Rules"),
+        "{bad:?}"
+    );
 }
 
 #[test]
@@ -347,8 +361,13 @@ fn five_mistakes_give_five_located_messages() {
 #[test]
 fn friction_keys_are_optional_and_a_bad_mass_is_named() {
     // Issue 16 case 9: a negative mass without mu_table reported only "missing field mu_table".
-    let p = lines(load("plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: -6.4}\n"));
-    assert_eq!(p, ["t.yaml:1:50: plate.mass_kg: must be above 0 and at most 200 kg, got -6.4"]);
+    let p = lines(load(
+        "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: -6.4}\n",
+    ));
+    assert_eq!(
+        p,
+        ["t.yaml:1:50: plate.mass_kg: must be above 0 and at most 200 kg, got -6.4"]
+    );
     let s = load("plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4}\n").unwrap();
     assert_eq!((s.sim.plate.mu_table, s.sim.plate.mu_finger), (0.6, 0.3));
 }
@@ -357,7 +376,10 @@ fn friction_keys_are_optional_and_a_bad_mass_is_named() {
 fn huge_values_are_refused_where_they_are_written() {
     // Issue 16 cases 4 and 9: 1e9 forces and sizes were accepted or blamed on center_mm.
     let p = lines(load(&MINIMAL.replace("l_mm: 400", "l_mm: 1e9")));
-    assert_eq!(p, ["t.yaml:1:26: plate.l_mm: must be from 10 to 3000 mm, got 1e9"]);
+    assert_eq!(
+        p,
+        ["t.yaml:1:26: plate.l_mm: must be from 10 to 3000 mm, got 1e9"]
+    );
     let p = lines(load(&format!(
         "{MINIMAL}planner: {{push_force_max_n: 1e9, hand_force_max_n: 1e9, v_max_mm_s: 1e9}}\n"
     )));
@@ -368,7 +390,9 @@ fn huge_values_are_refused_where_they_are_written() {
     assert_eq!(p.len(), 1, "{p:?}");
     assert_eq!(p[0].key, "plate");
     assert!(p[0].message.contains("give center_mm"), "{}", p[0]);
-    let p = lines(load(&format!("{MINIMAL}pulley: {{pin_mm: [1e12, 0, 2500]}}\n")));
+    let p = lines(load(&format!(
+        "{MINIMAL}pulley: {{pin_mm: [1e12, 0, 2500]}}\n"
+    )));
     assert_eq!(
         p,
         ["t.yaml:2:18: pulley.pin_mm: every value must be from -10000 to 10000 mm, got 1e12"]

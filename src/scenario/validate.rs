@@ -73,7 +73,13 @@ pub fn build(
     let plate = &mut cfg.plate;
     plate.h = mm(within(c, "plate.h_mm", p.h_mm, ranges::PLATE_SIDE_MM, "mm"));
     plate.l = mm(within(c, "plate.l_mm", p.l_mm, ranges::PLATE_SIDE_MM, "mm"));
-    plate.w = mm(within(c, "plate.w_mm", p.w_mm, ranges::PLATE_THICKNESS_MM, "mm"));
+    plate.w = mm(within(
+        c,
+        "plate.w_mm",
+        p.w_mm,
+        ranges::PLATE_THICKNESS_MM,
+        "mm",
+    ));
     plate.mass_kg = above(c, "plate.mass_kg", p.mass_kg, ranges::MASS_KG, "kg");
     if let Some(mu) = p.mu_table {
         plate.mu_table = within(c, "plate.mu_table", mu, ranges::FRICTION, "");
@@ -185,7 +191,10 @@ pub fn build(
         }
         if let Some(v) = cam.dropout {
             if !(0.0..1.0).contains(&v) {
-                c.fail("camera.dropout", format!("must be from 0 to below 1, got {v}"));
+                c.fail(
+                    "camera.dropout",
+                    format!("must be from 0 to below 1, got {v}"),
+                );
             }
             cfg.camera.dropout = v;
         }
@@ -257,15 +266,47 @@ pub fn build(
     if !(pl.threshold_deg > lo && pl.threshold_deg < hi) {
         c.fail(
             "planner.threshold_deg",
-            format!("must be above {lo} and below {hi}°, got {}", pl.threshold_deg),
+            format!(
+                "must be above {lo} and below {hi}°, got {}",
+                pl.threshold_deg
+            ),
         );
     }
-    count(c, "planner.goal_samples", pl.goal_samples, ranges::GOAL_SAMPLES);
-    above(c, "planner.v_max_mm_s", pl.v_max_mm_s, ranges::V_MAX_MM_S, "mm/s");
+    count(
+        c,
+        "planner.goal_samples",
+        pl.goal_samples,
+        ranges::GOAL_SAMPLES,
+    );
+    above(
+        c,
+        "planner.v_max_mm_s",
+        pl.v_max_mm_s,
+        ranges::V_MAX_MM_S,
+        "mm/s",
+    );
     above(c, "planner.gamma_deg", pl.gamma_deg, ranges::GAMMA_DEG, "°");
-    above(c, "planner.push_force_max_n", pl.push_force_max_n, ranges::FORCE_N, "N");
-    above(c, "planner.hand_force_max_n", pl.hand_force_max_n, ranges::FORCE_N, "N");
-    within(c, "planner.tilt_step_deg", pl.tilt_step_deg, ranges::TILT_STEP_DEG, "°");
+    above(
+        c,
+        "planner.push_force_max_n",
+        pl.push_force_max_n,
+        ranges::FORCE_N,
+        "N",
+    );
+    above(
+        c,
+        "planner.hand_force_max_n",
+        pl.hand_force_max_n,
+        ranges::FORCE_N,
+        "N",
+    );
+    within(
+        c,
+        "planner.tilt_step_deg",
+        pl.tilt_step_deg,
+        ranges::TILT_STEP_DEG,
+        "°",
+    );
     weights(c, "planner.tumble_weights", pl.tumble_weights);
     cfg.seed = pl.seed;
 
@@ -305,7 +346,13 @@ pub fn build(
             } => Fault::MotionFail {
                 arm: arm(a),
                 motion: count(c, &key("motion_fail.motion"), motion, ranges::COUNT),
-                at_fraction: within(c, &key("motion_fail.at_fraction"), at_fraction, (0.0, 1.0), ""),
+                at_fraction: within(
+                    c,
+                    &key("motion_fail.at_fraction"),
+                    at_fraction,
+                    (0.0, 1.0),
+                    "",
+                ),
             },
             FaultFile::CameraOutliers {
                 fraction,
@@ -318,7 +365,13 @@ pub fn build(
                     c.fail(&key("camera_outliers.until_s"), "must not be before from_s");
                 }
                 Fault::CameraOutliers {
-                    fraction: within(c, &key("camera_outliers.fraction"), fraction, (0.0, 1.0), ""),
+                    fraction: within(
+                        c,
+                        &key("camera_outliers.fraction"),
+                        fraction,
+                        (0.0, 1.0),
+                        "",
+                    ),
                     from_s,
                     until_s,
                 }
@@ -334,7 +387,13 @@ pub fn build(
                     c.fail(&key("camera_noise.until_s"), "must not be before from_s");
                 }
                 Fault::CameraNoise {
-                    noise: mm(within(c, &key("camera_noise.noise_mm"), noise_mm, ranges::NOISE_MM, "mm")),
+                    noise: mm(within(
+                        c,
+                        &key("camera_noise.noise_mm"),
+                        noise_mm,
+                        ranges::NOISE_MM,
+                        "mm",
+                    )),
                     from_s,
                     until_s,
                 }

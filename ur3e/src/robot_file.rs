@@ -296,15 +296,16 @@ impl RobotFile {
 
     /// Read and check `path` (a regular file of at most `hoist_config::limits::MAX_FILE_BYTES`).
     pub fn load(path: &Path) -> Result<RobotFile, Ur3eError> {
-        let text = hoist_config::read_text(path)
-            .map_err(|p| Ur3eError::RobotFile(Problems(vec![p])))?;
+        let text =
+            hoist_config::read_text(path).map_err(|p| Ur3eError::RobotFile(Problems(vec![p])))?;
         RobotFile::parse(&text, path)
     }
 
     /// Parse and check `text` (`path` names it in errors; relative camera directories are
     /// relative to its folder). Every problem is reported at once.
     pub fn parse(text: &str, path: &Path) -> Result<RobotFile, Ur3eError> {
-        let doc = Document::parse(text, &path.display().to_string()).map_err(Ur3eError::RobotFile)?;
+        let doc =
+            Document::parse(text, &path.display().to_string()).map_err(Ur3eError::RobotFile)?;
         let reading = doc.read::<RobotFileDoc>();
         let mut c = Checks::new(&doc, &reading.placeholders);
         let file = reading.value.map(|d| check(&d, path, &mut c));
@@ -362,9 +363,10 @@ fn arm(id: ArmId, d: &ArmDoc, c: &mut Checks) -> Option<ArmConfig> {
     let base = pose(c, &key("base"), &d.base, ranges::WORLD_MM);
     let tcp = d.tcp.map(|t| pose(c, &key("tcp"), &t, ranges::TCP_MM));
     let j = ranges::JOINT_DEG;
-    let expected_q = d
-        .expected_q_deg
-        .map(|q| c.each(&key("expected_q_deg"), q, j.0, j.1, j.2).map(f64::to_radians));
+    let expected_q = d.expected_q_deg.map(|q| {
+        c.each(&key("expected_q_deg"), q, j.0, j.1, j.2)
+            .map(f64::to_radians)
+    });
     let (host, ports) = (host.ok()?, ports?);
     let mut a = ArmConfig::new(id, host, ports);
     a.base = base;
@@ -373,10 +375,17 @@ fn arm(id: ArmId, d: &ArmDoc, c: &mut Checks) -> Option<ArmConfig> {
     }
     a.expected_q = expected_q;
     if let Some(t) = d.q_tolerance_deg {
-        a.q_tolerance_rad = above(c, &key("q_tolerance_deg"), t, ranges::Q_TOLERANCE_DEG).to_radians();
+        a.q_tolerance_rad =
+            above(c, &key("q_tolerance_deg"), t, ranges::Q_TOLERANCE_DEG).to_radians();
     }
     if let Some(v) = d.joint_speed_limit_deg_s {
-        let lim = above(c, &key("joint_speed_limit_deg_s"), v, ranges::JOINT_SPEED_DEG_S).to_radians();
+        let lim = above(
+            c,
+            &key("joint_speed_limit_deg_s"),
+            v,
+            ranges::JOINT_SPEED_DEG_S,
+        )
+        .to_radians();
         a.joint_speed_limit = hoist_robot::ur3e::MAX_JOINT_SPEED.map(|m| m.min(lim));
     }
     if let Some(f) = d.tcp_force_limit_n {
@@ -385,10 +394,23 @@ fn arm(id: ArmId, d: &ArmDoc, c: &mut Checks) -> Option<ArmConfig> {
     if let Some(g) = &d.gripper {
         if let Some(cal) = g.calibration {
             let k = key("gripper.calibration");
-            let open = range(c, &format!("{k}.open_counts"), cal.open_counts, ranges::GRIPPER_COUNTS);
-            let closed = range(c, &format!("{k}.closed_counts"), cal.closed_counts, ranges::GRIPPER_COUNTS);
+            let open = range(
+                c,
+                &format!("{k}.open_counts"),
+                cal.open_counts,
+                ranges::GRIPPER_COUNTS,
+            );
+            let closed = range(
+                c,
+                &format!("{k}.closed_counts"),
+                cal.closed_counts,
+                ranges::GRIPPER_COUNTS,
+            );
             if open >= closed {
-                c.fail(&k, format!("open_counts ({open}) must be below closed_counts ({closed})"));
+                c.fail(
+                    &k,
+                    format!("open_counts ({open}) must be below closed_counts ({closed})"),
+                );
             }
             a.gripper_calibration = cal;
         }
@@ -538,7 +560,10 @@ mod tests {
     fn non_finite_and_out_of_range_values_are_all_refused() {
         // Issue 16, case 1: NaN and infinite poses were accepted and planned against.
         let text = MINIMAL
-            .replace("xyz_mm: [0, 258.5, 1610.5]", "xyz_mm: [.nan, 258.5, 1610.5]")
+            .replace(
+                "xyz_mm: [0, 258.5, 1610.5]",
+                "xyz_mm: [.nan, 258.5, 1610.5]",
+            )
             .replace("rpy_deg: [135, 0, 0]", "rpy_deg: [.inf, 0, 0]")
             + "    tcp: {xyz_mm: [0, .nan, 174]}\n    q_tolerance_deg: 1e9\nsettings: {watchdog_ms: 0, reconnect: {attempts: -1}}\n";
         let e = errors(&text);
@@ -553,10 +578,15 @@ mod tests {
                 "r.yaml:11:50: settings.reconnect.attempts: must be a whole number from 0 to 4294967295, got -1",
             ]
         );
-        let huge = MINIMAL.replace("xyz_mm: [0, 258.5, 1610.5]", "xyz_mm: [1e155, 258.5, 1610.5]");
+        let huge = MINIMAL.replace(
+            "xyz_mm: [0, 258.5, 1610.5]",
+            "xyz_mm: [1e155, 258.5, 1610.5]",
+        );
         assert_eq!(
             errors(&huge),
-            ["r.yaml:4:20: arms.left.base.xyz_mm: every value must be from -10000 to 10000 mm, got 1e155"]
+            [
+                "r.yaml:4:20: arms.left.base.xyz_mm: every value must be from -10000 to 10000 mm, got 1e155"
+            ]
         );
     }
 
@@ -571,11 +601,16 @@ mod tests {
             ]
         );
         let e = errors(&MINIMAL.replace("host: 127.0.0.1\n    port", "host: robot-b\n    port"));
-        assert_eq!(e, ["r.yaml:6:11: arms.right.host: 'robot-b' is not an IP address"]);
+        assert_eq!(
+            e,
+            ["r.yaml:6:11: arms.right.host: 'robot-b' is not an IP address"]
+        );
         let e = errors(&(MINIMAL.to_owned() + "    tcp_force_limit_n: -3\n"));
         assert_eq!(
             e,
-            ["r.yaml:9:24: arms.right.tcp_force_limit_n: must be above 0 and at most 500 N, got -3"]
+            [
+                "r.yaml:9:24: arms.right.tcp_force_limit_n: must be above 0 and at most 500 N, got -3"
+            ]
         );
         let e = errors(&MINIMAL.replace("port_offset: 100", "port_offset: 0"));
         assert!(e[0].contains("same host and ports"), "{e:?}");

@@ -37,6 +37,14 @@ pub enum PluginError {
     #[error("{}: no such file", path.display())]
     NotFound { path: PathBuf },
 
+    #[error(
+        "{}: a scenario's `plugins:` entry loads only if the command line allows it (loading a \
+         plugin runs its code): add `--plugin {}` or `--allow-plugin DIR`",
+        path.display(),
+        path.display()
+    )]
+    NotAllowed { path: PathBuf },
+
     #[error("{}: is a directory, not a plugin library", path.display())]
     IsDirectory { path: PathBuf },
 

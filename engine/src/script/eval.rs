@@ -168,6 +168,20 @@ fn to_i64(v: f64) -> Result<i64, String> {
     }
 }
 
+/// The longest string a script may build (bytes): doubling a string in a loop ends in a
+/// FAILURE naming the limit, not in the host's memory running out.
+pub const MAX_STRING_BYTES: usize = 1 << 20;
+
+fn bounded(s: String) -> Result<Value, String> {
+    if s.len() > MAX_STRING_BYTES {
+        return Err(format!(
+            "a string of {} bytes is longer than the {MAX_STRING_BYTES} a script may build",
+            s.len()
+        ));
+    }
+    Ok(Value::str(&s))
+}
+
 fn eval(e: &CExpr, bb: &mut Blackboard, en: &Enums) -> R {
     match e {
         CExpr::Lit(v) => Ok(Some(v.clone())),
@@ -259,11 +273,11 @@ fn binary(op: BinOp, lv: &Value, rv: &Value) -> Result<Value, String> {
         });
     }
     match (op, lv, rv) {
-        (BinOp::Plus, Value::Str(a), Value::Str(b)) => Ok(Value::str(&format!("{a}{b}"))),
+        (BinOp::Plus, Value::Str(a), Value::Str(b)) => bounded(format!("{a}{b}")),
         (BinOp::Concat, l, r)
             if (l.is_string() || l.is_number()) && (r.is_string() || r.is_number()) =>
         {
-            Ok(Value::str(&(l.to_text() + &r.to_text())))
+            bounded(l.to_text() + &r.to_text())
         }
         _ => Err(format!(
             "operation [{}] not permitted between {} and {}",

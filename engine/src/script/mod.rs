@@ -7,7 +7,7 @@ mod ast;
 mod eval;
 mod lexer;
 mod parse_error;
-mod parser;
+pub mod parser;
 
 pub use ast::{AssignOp, BinOp, CmpOp, Expr, Script, UnOp};
 pub use eval::{CompiledScript, Enums, eval_truthy};

@@ -7,8 +7,20 @@ use super::lexer::{Tok, Token, tokenize};
 use super::parse_error::ParseError;
 use crate::value::Value;
 
+/// The longest script (bytes) a port or attribute may hold.
+pub const MAX_SCRIPT_BYTES: usize = 65_536;
+
 /// Parse a script.
 pub fn parse(source: &str) -> Result<Script, ParseError> {
+    if source.len() > MAX_SCRIPT_BYTES {
+        return Err(ParseError::new(
+            0,
+            format!(
+                "a script of {} bytes is longer than {MAX_SCRIPT_BYTES}",
+                source.len()
+            ),
+        ));
+    }
     let tokens = tokenize(source)?;
     let mut p = Parser {
         tokens,
@@ -47,10 +59,23 @@ struct Parser {
     depth: usize,
 }
 
-/// Deeper nesting than this is refused rather than risking the stack.
-const MAX_DEPTH: usize = 128;
+/// Deeper nesting than this is refused rather than risking the stack: brackets, prefix
+/// operators and chained binary operators all count (a chain of `n` operators counts `n`, so
+/// the left-deep tree of `1 + 1 + …` that the evaluator recurses through stays this shallow).
+pub const MAX_DEPTH: usize = 128;
 
 impl Parser {
+    /// One level deeper; refused past [`MAX_DEPTH`].
+    fn deeper(&mut self) -> Result<(), ParseError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(self.error(&format!(
+                "expression nested deeper than {MAX_DEPTH} levels (brackets and chained operators)"
+            )));
+        }
+        Ok(())
+    }
+
     fn peek(&self) -> &Tok {
         &self.tokens[self.pos].tok
     }
@@ -84,10 +109,7 @@ impl Parser {
     }
 
     fn assignment(&mut self) -> Result<Expr, ParseError> {
-        self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            return Err(self.error("expression too deeply nested"));
-        }
+        self.deeper()?;
         let result = self.assignment_inner();
         self.depth -= 1;
         result
@@ -140,14 +162,19 @@ impl Parser {
     }
 
     fn logical(&mut self) -> Result<Expr, ParseError> {
+        let base = self.depth;
         let mut lhs = self.comparison()?;
         loop {
             let op = match self.peek() {
                 Tok::Op("||") => BinOp::Or,
                 Tok::Op("&&") => BinOp::And,
-                _ => return Ok(lhs),
+                _ => {
+                    self.depth = base;
+                    return Ok(lhs);
+                }
             };
             self.pos += 1;
+            self.deeper()?;
             let rhs = self.comparison()?;
             lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs));
         }
@@ -183,6 +210,7 @@ impl Parser {
         ops: &[(&str, BinOp)],
         next: fn(&mut Parser) -> Result<Expr, ParseError>,
     ) -> Result<Expr, ParseError> {
+        let base = self.depth;
         let mut lhs = next(self)?;
         loop {
             let Some(op) = ops
@@ -190,9 +218,11 @@ impl Parser {
                 .find(|(s, _)| matches!(self.peek(), Tok::Op(o) if o == s))
                 .map(|(_, op)| *op)
             else {
+                self.depth = base;
                 return Ok(lhs);
             };
             self.pos += 1;
+            self.deeper()?;
             let rhs = next(self)?;
             lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs));
         }
@@ -220,14 +250,19 @@ impl Parser {
                         self.error("mixing arithmetic and bitwise operators needs parentheses")
                     );
                 }
+                let base = self.depth;
                 let mut lhs = first;
                 loop {
                     let op = match self.peek() {
                         Tok::Op("|") => BinOp::BitOr,
                         Tok::Op("^") => BinOp::BitXor,
-                        _ => return Ok(lhs),
+                        _ => {
+                            self.depth = base;
+                            return Ok(lhs);
+                        }
                     };
                     self.pos += 1;
+                    self.deeper()?;
                     let rhs = self.bit_and()?;
                     lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs));
                 }
@@ -237,11 +272,14 @@ impl Parser {
         if is_math(&first) {
             return Err(self.error("mixing arithmetic and '..' needs parentheses"));
         }
+        let base = self.depth;
         let mut lhs = first;
         while self.eat_op("..") {
+            self.deeper()?;
             let rhs = self.sum()?;
             lhs = Expr::Binary(op, Box::new(lhs), Box::new(rhs));
         }
+        self.depth = base;
         Ok(lhs)
     }
 
@@ -292,10 +330,7 @@ impl Parser {
             _ => return self.atom(),
         };
         self.pos += 1;
-        self.depth += 1;
-        if self.depth > MAX_DEPTH {
-            return Err(self.error("expression too deeply nested"));
-        }
+        self.deeper()?;
         let operand = self.unary();
         self.depth -= 1;
         Ok(Expr::Unary(op, Box::new(operand?)))
