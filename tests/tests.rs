@@ -4,6 +4,7 @@ mod bt_differential;
 mod docs;
 mod engine_cli;
 mod experiment;
+mod hardening;
 mod lift;
 mod plugins;
 mod record;
