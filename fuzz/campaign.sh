@@ -10,7 +10,7 @@ targets=${*:-urscript rtde scenario robot script xml yaml}
 for t in $targets; do
   mkdir -p corpus/$t artifacts/$t
   start=$(date +%s)
-  RUSTC_BOOTSTRAP=1 nice -n 15 cargo fuzz run -O "$t" corpus/$t -- \
+  RUSTC_BOOTSTRAP=1 nice -n 15 cargo fuzz run -O -s none "$t" corpus/$t -- \
     -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 \
     -artifact_prefix=artifacts/$t/ > "logs-$t.txt" 2>&1
   rc=$?
