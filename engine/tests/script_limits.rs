@@ -81,11 +81,12 @@ fn a_chain_in_a_tree_fails_validation_with_its_position() {
     );
     let files = TreeFiles::from_text(&xml, "t.xml".as_ref(), Format::Xml).unwrap();
     let reg = Registry::new();
-    let d = TreeBuilder::new(&reg)
+    let Err(d) = TreeBuilder::new(&reg)
         .clock(Arc::new(ManualClock::new()))
         .build(&files)
-        .err()
-        .expect("refused");
+    else {
+        panic!("the tree was accepted");
+    };
     let text = d.to_string();
     assert!(
         text.contains("t.xml:1:") && text.contains("nested deeper than"),

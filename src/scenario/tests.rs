@@ -427,7 +427,7 @@ fn show_fills_every_default_in_the_files_units() {
     assert_eq!(
         hoist_sim::PlateSpec {
             center: None,
-            ..again.sim.plate.clone()
+            ..again.sim.plate
         },
         s.sim.plate
     );

@@ -250,7 +250,7 @@ pub fn build(
             if let Some(q) = val {
                 for (j, v) in q.iter().enumerate() {
                     let limit = hoist_sim::arm::Q_LIMIT[j].to_degrees();
-                    if !(v.abs() <= limit + 1e-7) {
+                    if v.abs() > limit + 1e-7 {
                         c.fail(key, format!("joint {} at {v}° exceeds ±{limit:.0}°", j + 1));
                     }
                 }

@@ -506,7 +506,8 @@ fn camera(c_doc: &CameraDoc, path: &Path, c: &mut Checks) -> Option<CameraConfig
     }
     let rot = mat.fixed_view::<3, 3>(0, 0).into_owned();
     let orth = (rot.transpose() * rot - nalgebra::Matrix3::identity()).norm();
-    if !(orth <= 1e-3) || m[3] != [0.0, 0.0, 0.0, 1.0] || !(rot.determinant() > 0.0) {
+    // The values are finite (the reader refuses NaN), so plain comparisons suffice.
+    if orth > 1e-3 || m[3] != [0.0, 0.0, 0.0, 1.0] || rot.determinant() <= 0.0 {
         c.fail(
             key,
             "not a rigid transform (rotation block must be orthonormal with determinant 1, last row [0, 0, 0, 1])",
