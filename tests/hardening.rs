@@ -11,6 +11,11 @@ use crate::support::{hoist, repo};
 
 const TREE: &str = "tests/fixtures/run/planner_keys.xml";
 
+fn report(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("the report is written"))
+        .expect("the report is JSON")
+}
+
 fn dir() -> tempfile::TempDir {
     tempfile::tempdir().expect("temp dir")
 }
@@ -72,7 +77,7 @@ fn a_trace_that_cannot_be_written_is_a_warning_in_a_full_report() {
         return;
     }
     let d = dir();
-    let report = d.path().join("r.json");
+    let report_path = d.path().join("r.json");
     let (code, out, err) = hoist(&[
         "run",
         TREE,
@@ -85,12 +90,11 @@ fn a_trace_that_cannot_be_written_is_a_warning_in_a_full_report() {
         "--trace",
         "/dev/full",
         "--report",
-        report.to_str().unwrap(),
+        report_path.to_str().unwrap(),
         "--quiet",
     ]);
     assert_eq!(code, 0, "{out}{err}");
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let r = report(&report_path);
     assert_eq!(r["status"], "success");
     assert!(r["run"]["ticks"].as_u64().unwrap() > 0);
     let warnings = r["warnings"].to_string();
@@ -130,19 +134,18 @@ fn a_scenario_loads_only_the_plugins_the_command_line_allows() {
 #[test]
 fn a_run_refused_for_a_limit_still_writes_its_report() {
     let d = dir();
-    let report = d.path().join("r.json");
+    let report_path = d.path().join("r.json");
     let (code, out, err) = hoist(&[
         "run",
         TREE,
         "--set",
         "planner.goal_samples=1000000000",
         "--report",
-        report.to_str().unwrap(),
+        report_path.to_str().unwrap(),
         "--quiet",
     ]);
     assert_eq!(code, 2, "{out}{err}");
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let r = report(&report_path);
     assert_eq!(r["status"], "failure");
     let reason = r["failure"]["reason"].as_str().unwrap();
     assert!(

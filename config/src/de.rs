@@ -263,6 +263,40 @@ impl<'c, 'a> De<'c, 'a> {
         Err(self.locate(Error::new(message)))
     }
 
+    /// "expected `what`, got …" at this node.
+    fn not_a<T>(&self, what: &str) -> Result<T, Error> {
+        let got = self.node.map_or_else(|| "nothing".to_owned(), shown);
+        self.fail(format!("expected {what}, got {got}"))
+    }
+
+    fn visit_items<V: Visitor<'a>>(
+        self,
+        items: Vec<Option<&'a Node>>,
+        v: V,
+    ) -> Result<V::Value, Error> {
+        let seq = Seq {
+            ctx: self.ctx,
+            items: items.into_iter(),
+            key: self.key.clone(),
+            index: 0,
+        };
+        v.visit_seq(seq).map_err(|e| self.locate(e))
+    }
+
+    fn visit_entries<V: Visitor<'a>>(
+        self,
+        entries: Vec<(&'a str, Option<&'a Node>)>,
+        v: V,
+    ) -> Result<V::Value, Error> {
+        let map = Map {
+            ctx: self.ctx,
+            entries: entries.into_iter(),
+            key: self.key.clone(),
+            value: None,
+        };
+        v.visit_map(map).map_err(|e| self.locate(e))
+    }
+
     fn want(&self, what: &'static str) {
         self.ctx.wanted.borrow_mut().insert(self.key.clone(), what);
     }
@@ -474,18 +508,9 @@ impl<'a> de::Deserializer<'a> for De<'_, 'a> {
                 Vec::new()
             }
             Some(NodeValue::Seq(items)) => items.iter().map(Some).collect(),
-            Some(_) => {
-                let n = self.node.expect("a node");
-                return self.fail(format!("expected a list, got {}", shown(n)));
-            }
+            Some(_) => return self.not_a("a list"),
         };
-        let seq = Seq {
-            ctx: self.ctx,
-            items: items.into_iter(),
-            key: self.key.clone(),
-            index: 0,
-        };
-        v.visit_seq(seq).map_err(|e| self.locate(e))
+        self.visit_items(items, v)
     }
 
     fn deserialize_tuple<V: Visitor<'a>>(self, len: usize, v: V) -> Result<V::Value, Error> {
@@ -501,18 +526,9 @@ impl<'a> de::Deserializer<'a> for De<'_, 'a> {
                     items.len()
                 ));
             }
-            Some(_) => {
-                let n = self.node.expect("a node");
-                return self.fail(format!("expected a list of {len}, got {}", shown(n)));
-            }
+            Some(_) => return self.not_a(&format!("a list of {len}")),
         };
-        let seq = Seq {
-            ctx: self.ctx,
-            items: items.into_iter(),
-            key: self.key.clone(),
-            index: 0,
-        };
-        v.visit_seq(seq).map_err(|e| self.locate(e))
+        self.visit_items(items, v)
     }
 
     fn deserialize_tuple_struct<V: Visitor<'a>>(
@@ -534,18 +550,9 @@ impl<'a> de::Deserializer<'a> for De<'_, 'a> {
                 .iter()
                 .map(|(k, n)| (k.key_text(), Some(n)))
                 .collect(),
-            Some(_) => {
-                let n = self.node.expect("a node");
-                return self.fail(format!("expected a mapping, got {}", shown(n)));
-            }
+            Some(_) => return self.not_a("a mapping"),
         };
-        let map = Map {
-            ctx: self.ctx,
-            entries: entries.into_iter(),
-            key: self.key.clone(),
-            value: None,
-        };
-        v.visit_map(map).map_err(|e| self.locate(e))
+        self.visit_entries(entries, v)
     }
 
     fn deserialize_struct<V: Visitor<'a>>(
@@ -581,18 +588,9 @@ impl<'a> de::Deserializer<'a> for De<'_, 'a> {
                     }
                 }
             }
-            Some(_) => {
-                let n = self.node.expect("a node");
-                return self.fail(format!("expected a mapping, got {}", shown(n)));
-            }
+            Some(_) => return self.not_a("a mapping"),
         }
-        let map = Map {
-            ctx: self.ctx,
-            entries: entries.into_iter(),
-            key: self.key.clone(),
-            value: None,
-        };
-        v.visit_map(map).map_err(|e| self.locate(e))
+        self.visit_entries(entries, v)
     }
 
     fn deserialize_enum<V: Visitor<'a>>(

@@ -91,6 +91,10 @@ pub enum Problem {
     },
     #[error("subtree cycle: {}", .cycle.join(" -> "))]
     SubtreeCycle { cycle: Vec<String> },
+    /// Expanding subtrees would make a tree too deep or too large (limits in
+    /// [`crate::builder::MAX_TREE_DEPTH`] and [`crate::builder::MAX_TREE_NODES`]).
+    #[error("{what}")]
+    TooLarge { what: String },
     #[error("{node_id} needs {expected} but has {found}")]
     WrongChildCount {
         node_id: String,

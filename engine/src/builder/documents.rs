@@ -126,7 +126,8 @@ impl Build<'_> {
             done: &mut HashSet<&'g str>,
             report: &mut dyn FnMut(Vec<String>, &'g Document, Pos),
         ) {
-            if done.contains(id) {
+            // Deeper chains are reported by `check_expansion`; do not recurse past them.
+            if done.contains(id) || stack.len() > super::MAX_TREE_DEPTH {
                 return;
             }
             let Some((doc, edges)) = graph.get(id) else {
@@ -144,6 +145,134 @@ impl Build<'_> {
             }
             stack.pop();
             done.insert(id);
+        }
+    }
+
+    /// Every tree's size and depth with its subtrees expanded, checked before anything is
+    /// built (so a small file of nested subtrees cannot make the build take gigabytes, and a
+    /// long chain of subtrees cannot overflow the builder's stack). Iterative over the subtree
+    /// graph; run only when it has no cycle. A tree past a limit is reported at the innermost
+    /// SubTree element where it crosses the limit.
+    pub(super) fn check_expansion(&mut self) {
+        use super::{MAX_TREE_DEPTH, MAX_TREE_NODES};
+        /// A tree's own elements and its SubTree references (target, element depth, position).
+        struct Shape<'g> {
+            doc: &'g Document,
+            root: Pos,
+            nodes: u64,
+            depth: u64,
+            refs: Vec<(&'g str, u64, Pos)>,
+        }
+        let mut shapes: HashMap<&str, Shape> = HashMap::new();
+        for (id, (doc, t)) in &self.trees {
+            let mut shape = Shape {
+                doc,
+                root: t.root.pos,
+                nodes: 0,
+                depth: 0,
+                refs: Vec::new(),
+            };
+            let mut stack = vec![(&t.root, 1u64)];
+            while let Some((e, d)) = stack.pop() {
+                shape.nodes += 1;
+                shape.depth = shape.depth.max(d);
+                if let Some(target) = e.attr("ID").filter(|_| e.is_subtree()) {
+                    shape.refs.push((&target.value, d, e.pos));
+                }
+                stack.extend(e.children.iter().map(|c| (c, d + 1)));
+            }
+            shapes.insert(id, shape);
+        }
+        // (nodes, depth) of each tree expanded, children first.
+        let mut done: HashMap<&str, (u64, u64)> = HashMap::new();
+        let mut ids: Vec<&str> = shapes.keys().copied().collect();
+        ids.sort();
+        for start in &ids {
+            let mut stack = vec![(*start, false)];
+            while let Some((id, expanded)) = stack.pop() {
+                if done.contains_key(id) {
+                    continue;
+                }
+                let Some(shape) = shapes.get(id) else {
+                    continue;
+                };
+                if !expanded {
+                    stack.push((id, true));
+                    for (to, _, _) in &shape.refs {
+                        if !done.contains_key(to) && shapes.contains_key(to) {
+                            stack.push((to, false));
+                        }
+                    }
+                    continue;
+                }
+                let (mut nodes, mut depth) = (shape.nodes, shape.depth);
+                for (to, d, _) in &shape.refs {
+                    let (n, dd) = done.get(to).copied().unwrap_or((0, 0));
+                    nodes = nodes.saturating_add(n);
+                    depth = depth.max(d.saturating_add(dd));
+                }
+                done.insert(id, (nodes, depth));
+            }
+        }
+        // Only the trees nothing includes (the main tree among them): the others are part of
+        // their expansion, and are reported there.
+        let referenced: HashSet<&str> = shapes
+            .values()
+            .flat_map(|s| s.refs.iter().map(|(to, _, _)| *to))
+            .collect();
+        let mut found = Vec::new();
+        for id in ids.iter().filter(|id| !referenced.contains(**id)) {
+            let (nodes, depth) = done.get(id).copied().unwrap_or((0, 0));
+            if depth > MAX_TREE_DEPTH as u64 {
+                // Follow the deepest path to where it crosses the limit.
+                let (mut here, mut budget) = (*id, MAX_TREE_DEPTH as u64);
+                let at = loop {
+                    let shape = &shapes[here];
+                    let next = shape
+                        .refs
+                        .iter()
+                        .find(|(to, d, _)| d + done.get(to).map_or(0, |x| x.1) > budget);
+                    match next {
+                        Some((to, d, _)) if *d < budget && shapes.contains_key(to) => {
+                            budget -= d;
+                            here = to;
+                        }
+                        Some((_, _, pos)) => break (shape.doc, *pos),
+                        None => break (shape.doc, shape.root),
+                    }
+                };
+                found.push((at, format!(
+                    "tree {id} with its subtrees expanded is {depth} levels deep, more than the {MAX_TREE_DEPTH} a tree may have; the limit is crossed here"
+                )));
+            } else if nodes > MAX_TREE_NODES as u64 {
+                // Follow the largest subtree while it alone is past the limit.
+                let mut here = *id;
+                let mut at = (shapes[here].doc, shapes[here].root);
+                while let Some((to, _, pos)) = shapes[here]
+                    .refs
+                    .iter()
+                    .max_by_key(|(to, _, _)| done.get(to).map_or(0, |x| x.0))
+                {
+                    at = (shapes[here].doc, *pos);
+                    if done.get(to).map_or(0, |x| x.0) <= MAX_TREE_NODES as u64 {
+                        break;
+                    }
+                    here = to;
+                }
+                found.push((at, format!(
+                    "tree {id} with its subtrees expanded has {nodes} nodes, more than the {MAX_TREE_NODES} a tree may have; the largest expansion is here"
+                )));
+            }
+        }
+        for ((doc, pos), what) in found {
+            self.diags.push(Diagnostic {
+                location: Location {
+                    file: doc.file.clone(),
+                    pos,
+                },
+                node_path: None,
+                problem: Problem::TooLarge { what },
+            });
         }
     }
 }

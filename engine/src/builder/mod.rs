@@ -10,6 +10,14 @@
 //! then the main tree element by element (`element.rs`), each element's ports and conditions
 //! (`ports.rs`) and each SubTree's scope and remapping (`subtree.rs`).
 
+/// The deepest a tree may be with its subtrees expanded (levels of nodes): the builder and the
+/// tick recurse once per level.
+pub const MAX_TREE_DEPTH: usize = 256;
+
+/// The most nodes a tree may have with its subtrees expanded: a 2 KB file of nested subtrees
+/// could otherwise ask for millions.
+pub const MAX_TREE_NODES: usize = 200_000;
+
 mod build;
 mod documents;
 mod element;
@@ -94,7 +102,16 @@ impl<'r> TreeBuilder<'r> {
         };
         let mut b = Build::new(opts, files);
         b.check_duplicates();
+        let before = b.diags.len();
         b.check_cycles();
+        // With a cycle the expansion has no size (the build stops at the cycle); without one a
+        // tree past a limit is not built at all: that is what the limit is for.
+        if b.diags.len() == before {
+            b.check_expansion();
+            if b.diags.len() > before {
+                return Err(std::mem::take(&mut b.diags));
+            }
+        }
         let main = match id {
             Some(id) => b.named_tree_id(id),
             None => b.main_tree_id(),

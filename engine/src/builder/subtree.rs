@@ -74,8 +74,8 @@ impl<'a> Build<'a> {
             self.push(doc, el.pos, Some(&path), problem);
             return None;
         };
-        if self.stack.contains(&target) {
-            // Reported by the cycle check; do not recurse forever.
+        if self.stack.contains(&target) || at.depth > super::MAX_TREE_DEPTH {
+            // Reported by the cycle or the expansion check; do not recurse forever.
             return None;
         }
         let manifest = self.reg.get("SubTree").cloned()?;
