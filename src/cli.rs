@@ -198,6 +198,14 @@ pub enum BenchCommand {
         #[command(flatten)]
         plugins: PluginArgs,
     },
+    /// Milliseconds per load + validate + build of a tree (parsing its text included).
+    Load {
+        tree: PathBuf,
+        #[arg(long, default_value_t = 50)]
+        reps: u64,
+        #[command(flatten)]
+        plugins: PluginArgs,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

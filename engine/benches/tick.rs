@@ -1,6 +1,6 @@
-//! Engine benchmarks: ticking a ≥1000-node tree of built-ins, and loading + validating +
-//! building it. The same XML files are measured on BehaviorTree.CPP by
-//! `scripts/bench_btcpp.py`; the README compares the two.
+//! Engine benchmarks: ticking ≥1000-node trees of built-ins, and loading + validating +
+//! building them. The same XML files are measured side by side with BehaviorTree.CPP by
+//! `scripts/bench_btcpp.py` (docs/results/engine.md has the numbers).
 
 use std::path::Path;
 use std::sync::Arc;
@@ -17,7 +17,7 @@ fn tree_xml(name: &str) -> String {
 
 fn benches(c: &mut Criterion) {
     let registry = Registry::new();
-    for name in ["big_static.xml", "big_scripts.xml"] {
+    for name in ["big_nested.xml", "big_static.xml", "big_scripts.xml"] {
         let xml = tree_xml(name);
         let build = || {
             let files = TreeFiles::from_text(&xml, name.as_ref(), Format::Xml).expect("parses");

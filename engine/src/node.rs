@@ -42,37 +42,71 @@ pub trait Node: Send + 'static {
     }
 }
 
-/// The behaviours of the nodes `base..` of a tree (all of them for the root's tick).
-pub(crate) struct Behaviors<'a> {
-    pub nodes: &'a mut [Box<dyn Node>],
-    pub base: u32,
+/// Node `id`'s behaviour and the behaviours after it (its descendants' among them), from the
+/// behaviours of the nodes `base..`.
+#[inline(always)]
+fn split(
+    behaviors: &mut [Box<dyn Node>],
+    base: u32,
+    id: NodeId,
+) -> (&mut Box<dyn Node>, &mut [Box<dyn Node>]) {
+    behaviors[(id.0 - base) as usize..]
+        .split_first_mut()
+        .expect("a node ticks only its descendants")
 }
 
-impl Behaviors<'_> {
-    /// Node `id`'s behaviour, and the behaviours after it (its descendants among them).
-    #[inline]
-    fn split(&mut self, id: NodeId) -> (&mut Box<dyn Node>, Behaviors<'_>) {
-        let (me, rest) = self.nodes[(id.0 - self.base) as usize..]
-            .split_first_mut()
-            .expect("a node ticks only its descendants");
-        (
-            me,
-            Behaviors {
-                nodes: rest,
-                base: id.0 + 1,
-            },
-        )
+/// Tick one node with its pre- and post-conditions (BT.CPP's `executeTick`); `behaviors`
+/// are those of the nodes `base..`.
+///
+/// Inlined into every control's loop (through [`TickCtx::tick_child`]): the common case —
+/// no conditions, a plain status — is a few dozen instructions around the node's `tick`.
+#[inline(always)]
+pub(crate) fn execute_tick(
+    state: &mut TreeState,
+    behaviors: &mut [Box<dyn Node>],
+    base: u32,
+    id: NodeId,
+) -> NodeStatus {
+    let h = &state.hot[id.0 as usize];
+    if h.guarded {
+        return execute_tick_guarded(state, behaviors, base, id);
+    }
+    let (first_child, n_children, resets_child) = (h.first_child, h.n_children, h.resets_child);
+    let (behavior, below) = split(behaviors, base, id);
+    let result = behavior.tick(&mut TickCtx {
+        state,
+        below,
+        node: id,
+        first_child,
+        n_children,
+    });
+    match result {
+        // The common case, kept short: a status, no reason.
+        Ok(s @ (NodeStatus::Success | NodeStatus::Failure | NodeStatus::Running))
+            if state.pending_reason.is_none() =>
+        {
+            state.set_status(id, s, None);
+            if resets_child && n_children > 0 {
+                reset_finished_child(state, first_child);
+            }
+            s
+        }
+        other => {
+            let (status, reason) = outcome(state, id, other);
+            finish_tick(state, id, status, reason)
+        }
     }
 }
 
-/// Tick one node with its pre- and post-conditions (BT.CPP's `executeTick`).
-pub(crate) fn execute_tick(
+/// [`execute_tick`] of a node with conditions or one whose panics must be caught.
+#[inline(never)]
+fn execute_tick_guarded(
     state: &mut TreeState,
-    behaviors: &mut Behaviors<'_>,
+    behaviors: &mut [Box<dyn Node>],
+    base: u32,
     id: NodeId,
 ) -> NodeStatus {
     let i = id.0 as usize;
-    let mut reason: Option<String> = None;
     let hot = state.hot[i];
     let pre = if hot.has_conditions
         && let Some(c) = state.nodes[i].conditions.as_deref()
@@ -81,23 +115,24 @@ pub(crate) fn execute_tick(
     } else {
         Ok(Pre::Tick)
     };
-    let mut status = match pre {
-        Ok(Pre::Return(s)) => s,
+    let (mut status, mut reason) = match pre {
+        Ok(Pre::Return(s)) => (s, None),
         Ok(Pre::HaltAndSkip) => {
-            halt_node(state, behaviors, id);
-            NodeStatus::Skipped
+            halt_node(state, behaviors, base, id);
+            (NodeStatus::Skipped, None)
         }
         Err(e) => {
             state.push_error(id, &e);
-            reason = Some(e);
-            NodeStatus::Failure
+            (NodeStatus::Failure, Some(e))
         }
         Ok(Pre::Tick) => {
-            let (behavior, below) = behaviors.split(id);
+            let (behavior, below) = split(behaviors, base, id);
             let mut ctx = TickCtx {
                 state,
                 below,
                 node: id,
+                first_child: hot.first_child,
+                n_children: hot.n_children,
             };
             let result = if hot.catch_panics {
                 catch_unwind(AssertUnwindSafe(|| behavior.tick(&mut ctx)))
@@ -105,24 +140,7 @@ pub(crate) fn execute_tick(
             } else {
                 behavior.tick(&mut ctx)
             };
-            let pending = state.pending_reason.take();
-            match result {
-                Ok(NodeStatus::Idle) => {
-                    state.push_error(id, "the node returned IDLE");
-                    reason = Some("the node returned IDLE".into());
-                    NodeStatus::Failure
-                }
-                Ok(NodeStatus::Failure) => {
-                    reason = pending;
-                    NodeStatus::Failure
-                }
-                Ok(s) => s,
-                Err(e) => {
-                    state.push_error(id, &e.reason);
-                    reason = Some(e.reason);
-                    NodeStatus::Failure
-                }
-            }
+            outcome(state, id, result)
         }
     };
     if status.is_completed()
@@ -133,48 +151,104 @@ pub(crate) fn execute_tick(
         status = NodeStatus::Failure;
         reason = Some(e);
     }
+    finish_tick(state, id, status, reason)
+}
+
+/// The status a tick's result stands for, and the failure's reason: an error or IDLE is a
+/// FAILURE (and an error of the tick); a FAILURE takes the reason given with `fail_with`.
+fn outcome(state: &mut TreeState, id: NodeId, result: TickResult) -> (NodeStatus, Option<String>) {
+    match result {
+        Ok(NodeStatus::Failure) => (NodeStatus::Failure, state.pending_reason.take()),
+        Ok(NodeStatus::Idle) => {
+            state.pending_reason = None;
+            state.push_error(id, "the node returned IDLE");
+            (NodeStatus::Failure, Some("the node returned IDLE".into()))
+        }
+        Ok(s) => {
+            state.pending_reason = None;
+            (s, None)
+        }
+        Err(e) => {
+            state.pending_reason = None;
+            state.push_error(id, &e.reason);
+            (NodeStatus::Failure, Some(e.reason))
+        }
+    }
+}
+
+/// Store the status the node returned and reset a decorator's finished child.
+#[inline(never)]
+fn finish_tick(
+    state: &mut TreeState,
+    id: NodeId,
+    status: NodeStatus,
+    reason: Option<String>,
+) -> NodeStatus {
     if status == NodeStatus::Skipped {
         // BT.CPP keeps the stored status (IDLE) and only tells the parent.
-        state.hot[i].last = NodeStatus::Skipped;
+        state.hot[id.0 as usize].last = NodeStatus::Skipped;
     } else {
-        state.set_status(id, status, reason);
+        state.set_status(id, status, reason.as_deref());
     }
-    if hot.resets_child
-        && hot.n_children > 0
-        && let child = state.child_ids[hot.first_child as usize]
-        && state.hot[child.0 as usize].status.is_completed()
-    {
-        state.reset_status(child);
+    let h = &state.hot[id.0 as usize];
+    if h.resets_child && h.n_children > 0 {
+        reset_finished_child(state, h.first_child);
     }
     status
 }
 
+/// A decorator (or SubTree) resets its child — `child_ids[first_child]` — once that finished
+/// (BT.CPP's `DecoratorNode::executeTick`).
+#[inline]
+fn reset_finished_child(state: &mut TreeState, first_child: u32) {
+    let child = state.child_ids[first_child as usize];
+    if state.hot[child.0 as usize].status.is_completed() {
+        state.reset_status(child);
+    }
+}
+
 /// Call the node's `halt`, cancel its timers, reset it to IDLE and run `_onHalted`.
-pub(crate) fn halt_node(state: &mut TreeState, behaviors: &mut Behaviors<'_>, id: NodeId) {
+#[inline(never)]
+pub(crate) fn halt_node(
+    state: &mut TreeState,
+    behaviors: &mut [Box<dyn Node>],
+    base: u32,
+    id: NodeId,
+) {
     let i = id.0 as usize;
-    let catch_panics = state.hot[i].catch_panics;
-    let (behavior, below) = behaviors.split(id);
+    let hot = state.hot[i];
+    let (behavior, below) = split(behaviors, base, id);
     let mut ctx = TickCtx {
         state,
         below,
         node: id,
+        first_child: hot.first_child,
+        n_children: hot.n_children,
     };
-    if catch_panics {
+    if hot.catch_panics {
         let _ = catch_unwind(AssertUnwindSafe(|| behavior.halt(&mut ctx)));
     } else {
         behavior.halt(&mut ctx);
     }
     state.cancel_timers(id);
     state.reset_status(id);
-    if let Some(c) = state.nodes[i].conditions.as_deref() {
+    if hot.has_conditions
+        && let Some(c) = state.nodes[i].conditions.as_deref()
+    {
         c.run_on_halted(&mut state.blackboard);
     }
 }
 
 /// BT.CPP's `haltChild`: halt if RUNNING, then reset to IDLE.
-pub(crate) fn halt_and_reset(state: &mut TreeState, behaviors: &mut Behaviors<'_>, id: NodeId) {
+#[inline]
+pub(crate) fn halt_and_reset(
+    state: &mut TreeState,
+    behaviors: &mut [Box<dyn Node>],
+    base: u32,
+    id: NodeId,
+) {
     if state.hot[id.0 as usize].status == NodeStatus::Running {
-        halt_node(state, behaviors, id);
+        halt_node(state, behaviors, base, id);
     }
     state.reset_status(id);
 }
@@ -183,9 +257,12 @@ pub(crate) fn halt_and_reset(state: &mut TreeState, behaviors: &mut Behaviors<'_
 /// resources. Created by the engine for each call.
 pub struct TickCtx<'a> {
     pub(crate) state: &'a mut TreeState,
-    /// The behaviours after this node's: its children's among them.
-    pub(crate) below: Behaviors<'a>,
-    pub(crate) node: NodeId,
+    /// The behaviours of the nodes after this one (`node + 1..`): its descendants' among them.
+    below: &'a mut [Box<dyn Node>],
+    node: NodeId,
+    /// This node's children: `state.child_ids[first_child..][..n_children]`.
+    first_child: u32,
+    n_children: u32,
 }
 
 impl TickCtx<'_> {
@@ -195,12 +272,14 @@ impl TickCtx<'_> {
     }
 
     /// This node's stored status (IDLE on the first tick, RUNNING while it runs).
+    #[inline]
     pub fn status(&self) -> NodeStatus {
         self.state.node_status(self.node)
     }
 
     /// Set this node's status now (controls set RUNNING before ticking children, so the trace
     /// shows parents start first, as in BT.CPP).
+    #[inline]
     pub fn set_status(&mut self, s: NodeStatus) {
         self.state.set_status(self.node, s, None);
     }
@@ -348,38 +427,70 @@ impl TickCtx<'_> {
         Ok(NodeStatus::Failure)
     }
 
+    #[inline]
     pub fn children_count(&self) -> usize {
-        self.state.children(self.node).len()
+        self.n_children as usize
     }
 
+    #[inline]
     pub fn child(&self, i: usize) -> NodeId {
-        self.state.children(self.node)[i]
+        assert!(
+            i < self.n_children as usize,
+            "child {i} of a node with fewer children"
+        );
+        self.state.child_ids[self.first_child as usize + i]
     }
 
+    #[inline]
     pub fn child_status(&self, i: usize) -> NodeStatus {
         self.state.node_status(self.child(i))
     }
 
     /// Tick child `i` (with its pre/post conditions) and return what it returned.
+    #[inline(always)]
     pub fn tick_child(&mut self, i: usize) -> NodeStatus {
         let c = self.child(i);
-        execute_tick(self.state, &mut self.below, c)
+        execute_tick(self.state, self.below, self.node.0 + 1, c)
     }
 
     /// Halt child `i` if it is RUNNING, then reset it to IDLE (BT.CPP's `haltChild`).
+    #[inline]
     pub fn halt_child(&mut self, i: usize) {
         let c = self.child(i);
-        halt_and_reset(self.state, &mut self.below, c);
+        halt_and_reset(self.state, self.below, self.node.0 + 1, c);
     }
 
     /// Halt and reset children `from..` .
+    #[inline]
     pub fn halt_children_from(&mut self, from: usize) {
-        for i in from..self.children_count() {
-            self.halt_child(i);
+        let n = self.n_children as usize;
+        if from >= n {
+            return;
+        }
+        let first = self.first_child as usize;
+        if n - from == 1 {
+            // A decorator's child, a control's last: no loop.
+            let c = self.state.child_ids[first + from];
+            halt_and_reset(self.state, self.below, self.node.0 + 1, c);
+        } else {
+            self.halt_range(first + from..first + n);
+        }
+    }
+
+    /// Halt and reset the nodes `child_ids[range]`.
+    #[inline(never)]
+    fn halt_range(&mut self, range: std::ops::Range<usize>) {
+        if self.state.reset_if_none_running(range.clone()) {
+            return;
+        }
+        for k in range {
+            let c = self.state.child_ids[k];
+            halt_and_reset(self.state, self.below, self.node.0 + 1, c);
         }
     }
 
     /// Halt every RUNNING child and reset all to IDLE (BT.CPP's `resetChildren`).
+    #[inline]
     pub fn reset_children(&mut self) {
         self.halt_children_from(0);
     }

@@ -27,8 +27,14 @@ pub(crate) struct Hot {
     pub last: NodeStatus,
     /// Decorator or SubTree: a finished child is reset after the tick.
     pub resets_child: bool,
+    /// No children and not a decorator: a FAILURE here can explain a failed tick.
+    pub leaf: bool,
     pub has_conditions: bool,
     pub catch_panics: bool,
+    /// `has_conditions || catch_panics`: the tick takes the long way.
+    pub guarded: bool,
+    /// The node's `reason` is set (so a failure without one must clear it).
+    pub has_reason: bool,
     pub first_child: u32,
     pub n_children: u32,
 }
@@ -73,9 +79,11 @@ pub(crate) struct TreeState {
     pub wake_up: bool,
     pub timers: Vec<(NodeId, Duration)>,
     pub observers: Vec<Box<dyn Observer>>,
-    /// The failure that explains the last tick: the node, and whether it gave a reason
-    /// (kept as an id so that failing is allocation-free; see `Tree::last_failure`).
-    pub failure: Option<(NodeId, bool)>,
+    /// What explains the last tick's failure (`Tree::last_failure`): the latest node that
+    /// failed with a reason, else the latest leaf that failed (kept as ids so that failing is
+    /// allocation-free).
+    pub failed_with_reason: Option<NodeId>,
+    pub failed_leaf: Option<NodeId>,
     /// A reason given with `TickCtx::fail_with` for the FAILURE being returned.
     pub pending_reason: Option<String>,
     /// Nodes that ended in an error (`Err` from tick: a script error, a bad port value, a
@@ -95,7 +103,8 @@ impl TreeState {
             wake_up: false,
             timers: Vec::new(),
             observers: Vec::new(),
-            failure: None,
+            failed_with_reason: None,
+            failed_leaf: None,
             pending_reason: None,
             errors: Vec::new(),
         }
@@ -110,8 +119,12 @@ impl TreeState {
                 status: NodeStatus::Idle,
                 last: NodeStatus::Idle,
                 resets_child: matches!(n.kind, NodeKind::Decorator | NodeKind::SubTree),
+                leaf: n.children.is_empty()
+                    && !matches!(n.kind, NodeKind::Decorator | NodeKind::SubTree),
                 has_conditions: n.conditions.is_some(),
                 catch_panics: n.catch_panics,
+                guarded: n.conditions.is_some() || n.catch_panics,
+                has_reason: n.reason.is_some(),
                 first_child: self.child_ids.len() as u32,
                 n_children: n.children.len() as u32,
             });
@@ -126,47 +139,72 @@ impl TreeState {
         self.hot[id.0 as usize].status
     }
 
-    pub fn reset_status(&mut self, id: NodeId) {
-        let i = id.0 as usize;
-        let prev = self.hot[i].status;
-        if prev != NodeStatus::Idle {
-            self.hot[i].status = NodeStatus::Idle;
-            self.notify(id, prev, NodeStatus::Idle, None);
-        }
-    }
-
-    pub fn set_status(&mut self, id: NodeId, s: NodeStatus, reason: Option<String>) {
-        let i = id.0 as usize;
-        let prev = self.hot[i].status;
-        self.hot[i].status = s;
-        self.hot[i].last = s;
-        if s == NodeStatus::Failure {
-            self.record_failure(id, reason.as_deref());
-            self.nodes[i].reason = reason.as_deref().map(Arc::from);
-        }
-        if prev != s {
-            self.notify(id, prev, s, reason.as_deref());
-        }
-    }
-
     #[inline]
-    fn record_failure(&mut self, id: NodeId, reason: Option<&str>) {
-        let has_reason = self.failure.is_some_and(|(_, r)| r);
-        if reason.is_some() {
-            self.failure = Some((id, true));
-        } else if !has_reason {
-            let hot = &self.hot[id.0 as usize];
-            if hot.n_children == 0 && !hot.resets_child {
-                self.failure = Some((id, false));
+    pub fn reset_status(&mut self, id: NodeId) {
+        let h = &mut self.hot[id.0 as usize];
+        let prev = h.status;
+        if prev != NodeStatus::Idle {
+            h.status = NodeStatus::Idle;
+            if !self.observers.is_empty() {
+                self.notify(id, prev, NodeStatus::Idle, None);
             }
         }
     }
 
+    /// Reset the nodes `child_ids[range]` to IDLE if none of them is RUNNING (nothing to halt)
+    /// and nobody observes; `false` (and nothing done) otherwise. The common case of a
+    /// control's `resetChildren`, without a call per child.
     #[inline]
-    fn notify(&mut self, id: NodeId, from: NodeStatus, to: NodeStatus, reason: Option<&str>) {
-        if self.observers.is_empty() {
-            return;
+    pub fn reset_if_none_running(&mut self, range: std::ops::Range<usize>) -> bool {
+        if !self.observers.is_empty() {
+            return false;
         }
+        let kids = &self.child_ids[range];
+        let hot = &mut self.hot;
+        if kids
+            .iter()
+            .any(|c| hot[c.0 as usize].status == NodeStatus::Running)
+        {
+            return false;
+        }
+        for c in kids {
+            hot[c.0 as usize].status = NodeStatus::Idle;
+        }
+        true
+    }
+
+    #[inline]
+    pub fn set_status(&mut self, id: NodeId, s: NodeStatus, reason: Option<&str>) {
+        let h = &mut self.hot[id.0 as usize];
+        let prev = h.status;
+        h.status = s;
+        h.last = s;
+        if s == NodeStatus::Failure {
+            if reason.is_some() {
+                self.failed_with_reason = Some(id);
+            } else if h.leaf {
+                self.failed_leaf = Some(id);
+            }
+            if reason.is_some() || h.has_reason {
+                self.set_reason(id, reason);
+            }
+        }
+        if prev != s && !self.observers.is_empty() {
+            self.notify(id, prev, s, reason);
+        }
+    }
+
+    /// Keep (or clear) the reason of a node's failure, in the cold node record.
+    #[inline(never)]
+    fn set_reason(&mut self, id: NodeId, reason: Option<&str>) {
+        let i = id.0 as usize;
+        self.hot[i].has_reason = reason.is_some();
+        self.nodes[i].reason = reason.map(Arc::from);
+    }
+
+    /// Tell the observers (called only when there are some).
+    #[inline(never)]
+    fn notify(&mut self, id: NodeId, from: NodeStatus, to: NodeStatus, reason: Option<&str>) {
         let rec = &self.nodes[id.0 as usize];
         let t = Transition {
             time: self.clock.now(),
@@ -326,10 +364,5 @@ impl TreeState {
     }
     pub fn node_scope(&self, id: NodeId) -> ScopeId {
         self.nodes[id.0 as usize].scope
-    }
-    #[inline]
-    pub fn children(&self, id: NodeId) -> &[NodeId] {
-        let h = &self.hot[id.0 as usize];
-        &self.child_ids[h.first_child as usize..(h.first_child + h.n_children) as usize]
     }
 }

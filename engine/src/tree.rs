@@ -11,7 +11,7 @@ use std::time::Duration;
 use crate::blackboard::Blackboard;
 use crate::clock::Clock;
 use crate::error::{TreeError, panic_message};
-use crate::node::{Behaviors, Node, execute_tick, halt_and_reset};
+use crate::node::{Node, execute_tick, halt_and_reset};
 use crate::node_id::NodeId;
 use crate::node_kind::NodeKind;
 use crate::observer::Observer;
@@ -118,25 +118,22 @@ impl Tree {
     }
 
     fn tick_root_node(&mut self) -> NodeStatus {
-        self.state.failure = None;
+        self.state.failed_with_reason = None;
+        self.state.failed_leaf = None;
         self.failure_view = std::cell::OnceCell::new();
         self.state.errors.clear();
         let Tree {
             state, behaviors, ..
         } = self;
-        let mut all = Behaviors {
-            nodes: behaviors,
-            base: 0,
-        };
         match catch_unwind(AssertUnwindSafe(|| {
-            execute_tick(state, &mut all, Self::ROOT)
+            execute_tick(state, behaviors, 0, Self::ROOT)
         })) {
             Ok(s) => s,
             Err(p) => {
                 // A built-in node panicked (a bug): report it, never take the host down.
                 let reason = panic_message(p);
                 self.state
-                    .set_status(Self::ROOT, NodeStatus::Failure, Some(reason));
+                    .set_status(Self::ROOT, NodeStatus::Failure, Some(&reason));
                 NodeStatus::Failure
             }
         }
@@ -145,11 +142,7 @@ impl Tree {
     /// Halt the whole tree (every RUNNING node gets `halt`).
     pub fn halt(&mut self) {
         if !self.behaviors.is_empty() {
-            let mut all = Behaviors {
-                nodes: &mut self.behaviors,
-                base: 0,
-            };
-            halt_and_reset(&mut self.state, &mut all, Self::ROOT);
+            halt_and_reset(&mut self.state, &mut self.behaviors, 0, Self::ROOT);
         }
     }
 
@@ -252,7 +245,7 @@ impl Tree {
     pub fn last_failure(&self) -> Option<&Failure> {
         self.failure_view
             .get_or_init(|| {
-                let (id, _) = self.state.failure?;
+                let id = self.state.failed_with_reason.or(self.state.failed_leaf)?;
                 let rec = &self.state.nodes[id.0 as usize];
                 Some(Failure {
                     node: rec.path.to_string(),

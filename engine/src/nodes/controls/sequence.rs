@@ -41,7 +41,8 @@ impl Node for Sequence {
         }
         ctx.set_status(NodeStatus::Running);
         while self.index < n {
-            let prev = ctx.child_status(self.index);
+            // AsyncSequence/AsyncFallback yield after a child that finished on its first tick.
+            let first_tick = self.asynch && ctx.child_status(self.index) == NodeStatus::Idle;
             match ctx.tick_child(self.index) {
                 NodeStatus::Running => return Ok(NodeStatus::Running),
                 NodeStatus::Failure => {
@@ -51,7 +52,7 @@ impl Node for Sequence {
                 }
                 NodeStatus::Success => {
                     self.index += 1;
-                    if self.asynch && prev == NodeStatus::Idle && self.index < n {
+                    if first_tick && self.index < n {
                         ctx.emit_wake_up();
                         return Ok(NodeStatus::Running);
                     }
