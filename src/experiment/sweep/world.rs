@@ -6,9 +6,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 use super::distribution::{Com, Draw, Hook, round_to};
-use crate::scenario::file::{
-    CameraFile, ComFile, ComName, HookFile, ObstacleFile, PlannerFile, ScenarioFile,
-};
+use crate::scenario::file::{CameraFile, ComFile, ComName, HookFile, ObstacleFile, ScenarioFile};
 use crate::scenario::overrides;
 
 /// A base plate: its name and its scenario as parsed (not yet validated as a world).
@@ -81,8 +79,8 @@ impl World {
         p.l_mm = round_to(p.l_mm * draw.l_scale, 0.1);
         p.w_mm = round_to(p.w_mm * draw.w_scale, 0.1);
         p.mass_kg = round_to(p.mass_kg * draw.mass_scale, 0.01);
-        p.mu_table = draw.mu_table;
-        p.mu_finger = draw.mu_finger;
+        p.mu_table = Some(draw.mu_table);
+        p.mu_finger = Some(draw.mu_finger);
         p.com = Some(ComFile::Named(match draw.com {
             Com::Center => ComName::Center,
             Com::Quarter => ComName::Quarter,
@@ -100,7 +98,7 @@ impl World {
                 size_mm: o.size_mm,
             });
         }
-        f.planner.get_or_insert_with(PlannerFile::default).seed = Some(draw.seed);
+        f.planner.seed = draw.seed;
         if !assignments.is_empty() {
             let mut doc = serde_json::to_value(&f).map_err(|e| e.to_string())?;
             for a in assignments {
@@ -176,7 +174,7 @@ mod tests {
         assert!((s.sim.plate.h - w.h_mm * 1e-3).abs() < 1e-12);
         assert!((s.sim.plate.mu_finger - draw.mu_finger).abs() < 1e-12);
         // The base scenario's tuned settings stay: its threshold and pulley pin.
-        assert!((s.planner.threshold.to_degrees() - 49.0).abs() < 1e-9);
+        assert!((s.planner.threshold_deg - 49.0).abs() < 1e-9);
         assert!((s.sim.layout.pulley_pin.y - 0.3).abs() < 1e-12);
         assert!(
             w.scenario_yaml.lines().any(|l| l.starts_with("plate: {")),
