@@ -137,6 +137,21 @@ pub struct TickArgs {
     /// Tick at most this many times.
     #[arg(long, default_value_t = 1000)]
     pub ticks: u64,
+    /// Serve the tree to Groot2 (BT.CPP's protocol: ZMQ REP on PORT, PUB on PORT+1); the host
+    /// defaults to 127.0.0.1, port 0 picks a free one.
+    #[arg(long, value_name = "[HOST:]PORT")]
+    pub groot: Option<crate::monitor::HostPort>,
+    /// Between ticks, let MS milliseconds pass on the tree's clock and on the wall clock (so a
+    /// person or a tool can follow); without it ticks follow each other at once, 10 ms apart on
+    /// the tree's clock.
+    #[arg(long, value_name = "MS")]
+    pub period_ms: Option<u64>,
+    /// Keep serving Groot2 S seconds after the last tick.
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    pub serve_s: f64,
+    /// Write the transitions as a .btlog file (BT.CPP's FileLogger2 format; Groot2 replays it).
+    #[arg(long, value_name = "FILE.btlog")]
+    pub btlog: Option<PathBuf>,
     #[command(flatten)]
     pub plugins: PluginArgs,
 }

@@ -9,6 +9,7 @@ pub mod cli;
 pub mod commands;
 pub mod exit;
 pub mod experiment;
+pub mod monitor;
 pub mod plots;
 #[cfg(feature = "rerun")]
 pub mod record;

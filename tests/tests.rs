@@ -15,3 +15,4 @@ mod support;
 mod sweep;
 mod tree_files;
 mod validation;
+mod watch;

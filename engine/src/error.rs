@@ -265,3 +265,24 @@ pub(crate) fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
         .unwrap_or_else(|| "unknown panic payload".to_string());
     format!("panicked: {msg}")
 }
+
+/// Why a `.btlog` file (BT.CPP's FileLogger2 format) could not be read.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum BtlogError {
+    #[error("not a .btlog file: it does not start with \"BTCPP4-FileLogger2\"")]
+    BadMagic,
+    #[error("format version {version} is not the one known (1)")]
+    Version { version: u8 },
+    #[error("the file ends at byte {len} inside {what}")]
+    Truncated { len: usize, what: &'static str },
+    #[error("the tree XML (bytes {start}..{end}) is not UTF-8")]
+    NotUtf8 { start: usize, end: usize },
+    #[error("the tree XML is malformed: {reason}")]
+    BadXml { reason: String },
+    #[error("transition {index} (byte {offset}) has status code {code}, not 0..4")]
+    BadStatus {
+        index: usize,
+        offset: usize,
+        code: u8,
+    },
+}

@@ -3,8 +3,9 @@
 //!
 //! It knows nothing about robots: skills are nodes registered from outside (linked in or loaded
 //! from plugins), and whatever they need (a robot back end, a planner) reaches them through
-//! [`Resources`]. It loads skill plugins (see [Plugins](#plugins)) but does not draw GUIs or
-//! talk to Groot2 over the network.
+//! [`Resources`]. It loads skill plugins (see [Plugins](#plugins)) and can be watched from
+//! outside — served to Groot2 over ZMQ (BT.CPP's protocol, the default `groot2` feature) and
+//! logged as `.btlog` files ([`loggers`]) — but draws no GUI of its own.
 //!
 //! # Loading and ticking
 //!
@@ -248,7 +249,9 @@ pub mod document;
 pub mod error;
 pub mod files;
 mod guard;
+pub mod inspector;
 pub mod leaf;
+pub mod loggers;
 pub mod models;
 pub mod node;
 mod node_id;
@@ -271,17 +274,20 @@ pub use build_context::BuildContext;
 pub use builder::TreeBuilder;
 pub use clock::{Clock, ManualClock, SystemClock};
 pub use document::{Document, Format};
-pub use error::{Diagnostic, Diagnostics, Location, NodeError, PortError, Pos, Problem, TreeError};
+pub use error::{
+    BtlogError, Diagnostic, Diagnostics, Location, NodeError, PortError, Pos, Problem, TreeError,
+};
 pub use files::TreeFiles;
+pub use inspector::{Hooks, Inspector, TreeView};
 pub use leaf::{Condition, StatefulAction, SyncAction};
 pub use node::{Node, TickCtx, TickResult};
 pub use node_id::NodeId;
 pub use node_kind::NodeKind;
-pub use observer::{Observer, TraceWriter, Transition, TransitionLog};
+pub use observer::{Observer, Shared, TraceWriter, Transition, TransitionLog};
 pub use port::{PortDef, PortDirection, ScriptCode};
 pub use registry::{ChildCount, DuplicateNode, NodeManifest, Registry};
 pub use resources::Resources;
-pub use state::Failure;
+pub use state::{Failure, SubtreeInstance};
 pub use status::NodeStatus;
 pub use substitution::{SubstitutionRules, TestNodeConfig};
 pub use tree::{NodeView, Tree, status_view};

@@ -7,7 +7,7 @@ use crate::builder::METADATA_ATTRS;
 use crate::conditions::{POST_NAMES, PRE_NAMES};
 use crate::registry::{ChildCount, NodeManifest, Registry};
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -32,42 +32,50 @@ pub fn tree_nodes_model_xml(reg: &Registry, include_builtins: bool) -> String {
         if !include_builtins && is_builtin(m) {
             continue;
         }
-        let _ = writeln!(out, "    <{} ID=\"{}\">", m.kind.as_str(), esc(&m.id));
-        for p in &m.ports {
-            let _ = write!(
-                out,
-                "      <{} name=\"{}\" type=\"{}\"",
-                p.direction.model_tag(),
-                esc(p.name),
-                esc(p.ty.name)
-            );
-            if let Some(d) = p.default {
-                let _ = write!(out, " default=\"{}\"", esc(d));
-            }
-            if p.description.is_empty() {
-                out.push_str("/>\n");
-            } else {
-                let _ = writeln!(out, ">{}</{}>", esc(p.description), p.direction.model_tag());
-            }
-        }
-        out.push_str("      <MetadataFields>\n");
-        if !m.description.is_empty() {
-            let _ = writeln!(
-                out,
-                "        <Metadata description=\"{}\"/>",
-                esc(&m.description)
-            );
-        }
-        let _ = writeln!(
-            out,
-            "        <Metadata long_running=\"{}\"/>",
-            m.long_running
-        );
-        out.push_str("      </MetadataFields>\n");
-        let _ = writeln!(out, "    </{}>", m.kind.as_str());
+        write_model(&mut out, m, 4, 2);
     }
     out.push_str("  </TreeNodesModel>\n</root>\n");
     out
+}
+
+/// One node's model element (`<Action ID="..">` with its ports and metadata), indented by
+/// `indent` spaces and its children by `step` more: the format of [`tree_nodes_model_xml`],
+/// shared with the tree XML Groot2 and `.btlog` files carry.
+pub(crate) fn write_model(out: &mut String, m: &NodeManifest, indent: usize, step: usize) {
+    let (i0, i1, i2) = (
+        " ".repeat(indent),
+        " ".repeat(indent + step),
+        " ".repeat(indent + 2 * step),
+    );
+    let _ = writeln!(out, "{i0}<{} ID=\"{}\">", m.kind.as_str(), esc(&m.id));
+    for p in &m.ports {
+        let _ = write!(
+            out,
+            "{i1}<{} name=\"{}\" type=\"{}\"",
+            p.direction.model_tag(),
+            esc(p.name),
+            esc(p.ty.name)
+        );
+        if let Some(d) = p.default {
+            let _ = write!(out, " default=\"{}\"", esc(d));
+        }
+        if p.description.is_empty() {
+            out.push_str("/>\n");
+        } else {
+            let _ = writeln!(out, ">{}</{}>", esc(p.description), p.direction.model_tag());
+        }
+    }
+    let _ = writeln!(out, "{i1}<MetadataFields>");
+    if !m.description.is_empty() {
+        let _ = writeln!(
+            out,
+            "{i2}<Metadata description=\"{}\"/>",
+            esc(&m.description)
+        );
+    }
+    let _ = writeln!(out, "{i2}<Metadata long_running=\"{}\"/>", m.long_running);
+    let _ = writeln!(out, "{i1}</MetadataFields>");
+    let _ = writeln!(out, "{i0}</{}>", m.kind.as_str());
 }
 
 /// The same content as JSON: `{"nodes": [{"id", "kind", "long_running", "description",

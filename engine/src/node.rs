@@ -98,7 +98,8 @@ pub(crate) fn execute_tick(
     }
 }
 
-/// [`execute_tick`] of a node with conditions or one whose panics must be caught.
+/// [`execute_tick`] of a node with conditions, one whose panics must be caught, or one an
+/// inspector hooks.
 #[inline(never)]
 fn execute_tick_guarded(
     state: &mut TreeState,
@@ -125,6 +126,15 @@ fn execute_tick_guarded(
             state.push_error(id, &e);
             (NodeStatus::Failure, Some(e))
         }
+        // A pre-tick hook (a breakpoint, a replacement) may answer in the node's place.
+        Ok(Pre::Tick)
+            if state.hooks.pre(id)
+                && !hot.status.is_completed()
+                && let s = crate::inspector::run_hook(state, id, None)
+                && s.is_completed() =>
+        {
+            (s, None)
+        }
         Ok(Pre::Tick) => {
             let (behavior, below) = split(behaviors, base, id);
             let mut ctx = TickCtx {
@@ -150,6 +160,12 @@ fn execute_tick_guarded(
     {
         status = NodeStatus::Failure;
         reason = Some(e);
+    }
+    if state.hooks.post(id) {
+        let s = crate::inspector::run_hook(state, id, Some(status));
+        if s.is_completed() {
+            status = s;
+        }
     }
     finish_tick(state, id, status, reason)
 }
@@ -185,8 +201,7 @@ fn finish_tick(
     reason: Option<String>,
 ) -> NodeStatus {
     if status == NodeStatus::Skipped {
-        // BT.CPP keeps the stored status (IDLE) and only tells the parent.
-        state.hot[id.0 as usize].last = NodeStatus::Skipped;
+        state.set_skipped(id);
     } else {
         state.set_status(id, status, reason.as_deref());
     }

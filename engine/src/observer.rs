@@ -78,6 +78,36 @@ impl<W: Write + Send> Observer for TraceWriter<W> {
     }
 }
 
+/// An observer the host keeps a handle on while the tree owns it: clone it, give one clone to
+/// the tree, and [`take`](Self::take) the observer back after the run (to finish a writer and
+/// see its errors).
+pub struct Shared<O>(Arc<Mutex<Option<O>>>);
+
+impl<O> Clone for Shared<O> {
+    fn clone(&self) -> Self {
+        Shared(self.0.clone())
+    }
+}
+
+impl<O: Observer> Shared<O> {
+    pub fn new(o: O) -> Self {
+        Shared(Arc::new(Mutex::new(Some(o))))
+    }
+
+    /// The observer, which no longer sees transitions.
+    pub fn take(&self) -> Option<O> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner()).take()
+    }
+}
+
+impl<O: Observer> Observer for Shared<O> {
+    fn on_transition(&mut self, t: &Transition<'_>) {
+        if let Some(o) = self.0.lock().unwrap_or_else(|e| e.into_inner()).as_mut() {
+            o.on_transition(t);
+        }
+    }
+}
+
 /// An owned transition, as kept by [`TransitionLog`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Recorded {

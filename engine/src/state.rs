@@ -13,6 +13,7 @@ use crate::blackboard::{Blackboard, ScopeId};
 use crate::clock::Clock;
 use crate::conditions::Conditions;
 use crate::error::PortError;
+use crate::inspector::{Hooks, Inspector};
 use crate::node_id::NodeId;
 use crate::node_kind::NodeKind;
 use crate::observer::{Observer, Transition};
@@ -31,7 +32,8 @@ pub(crate) struct Hot {
     pub leaf: bool,
     pub has_conditions: bool,
     pub catch_panics: bool,
-    /// `has_conditions || catch_panics`: the tick takes the long way.
+    /// `has_conditions || catch_panics`, or an inspector hooks the node: the tick takes the
+    /// long way (kept by `TreeState::watch_changed`).
     pub guarded: bool,
     /// The node's `reason` is set (so a failure without one must clear it).
     pub has_reason: bool,
@@ -56,8 +58,32 @@ pub(crate) struct NodeRecord {
     pub conditions: Option<Box<Conditions>>,
     pub catch_panics: bool,
     pub depth: u16,
+    /// BT.CPP's `UID()`: 1, 2, ... in the order the builder met the elements.
+    pub uid: u16,
     /// The reason of the node's last failure.
     pub reason: Option<Arc<str>>,
+    /// `Hot::last` before the node was skipped (see [`TreeState::idle_from`]).
+    pub idle_before_skip: NodeStatus,
+}
+
+/// One instance of a `<BehaviorTree>` in a built tree (BT.CPP's `Tree::Subtree`): the main
+/// tree, or the tree a SubTree node opened.
+#[derive(Clone, Debug)]
+pub struct SubtreeInstance {
+    /// The `<BehaviorTree ID>`.
+    pub tree_id: Arc<str>,
+    /// BT.CPP's instance name: `""` for the main tree, else the SubTree's path of names
+    /// (`Sub::3`, `outer/inner`), which is also its blackboard's name.
+    pub name: Arc<str>,
+    /// Its root node.
+    pub root: NodeId,
+    /// The SubTree node that opened it (none for the main tree).
+    pub subtree_node: Option<NodeId>,
+    /// Its blackboard scope (its nodes are the nodes in this scope).
+    pub scope: ScopeId,
+    /// The SubTree element's attributes as written (remappings, constants, `_autoremap`,
+    /// conditions), without `ID` and `name`.
+    pub attrs: Box<[(Arc<str>, Arc<str>)]>,
 }
 
 /// Why a run failed: the node and its reason.
@@ -70,6 +96,8 @@ pub struct Failure {
 /// The state of a built tree, without the node behaviours.
 pub(crate) struct TreeState {
     pub nodes: Vec<NodeRecord>,
+    /// The main tree first, then each SubTree's in the order they were built.
+    pub subtrees: Vec<SubtreeInstance>,
     /// Built by [`TreeState::finish`] from `nodes`.
     pub hot: Vec<Hot>,
     pub child_ids: Vec<NodeId>,
@@ -84,6 +112,13 @@ pub(crate) struct TreeState {
     /// allocation-free).
     pub failed_with_reason: Option<NodeId>,
     pub failed_leaf: Option<NodeId>,
+    /// Somebody sees every transition: an observer, or the inspector while it records
+    /// (`Hooks::transitions`). Kept by [`TreeState::watch_changed`]; the tick path reads only
+    /// this.
+    pub watched: bool,
+    /// A debugger (the Groot2 server), and which nodes it hooks.
+    pub inspector: Option<Box<dyn Inspector>>,
+    pub hooks: Hooks,
     /// A reason given with `TickCtx::fail_with` for the FAILURE being returned.
     pub pending_reason: Option<String>,
     /// Nodes that ended in an error (`Err` from tick: a script error, a bad port value, a
@@ -95,6 +130,7 @@ impl TreeState {
     pub fn new(clock: Arc<dyn Clock>, resources: Resources) -> Self {
         TreeState {
             nodes: Vec::new(),
+            subtrees: Vec::new(),
             hot: Vec::new(),
             child_ids: Vec::new(),
             blackboard: Blackboard::new(),
@@ -105,6 +141,9 @@ impl TreeState {
             observers: Vec::new(),
             failed_with_reason: None,
             failed_leaf: None,
+            watched: false,
+            inspector: None,
+            hooks: Hooks::default(),
             pending_reason: None,
             errors: Vec::new(),
         }
@@ -144,19 +183,21 @@ impl TreeState {
         let h = &mut self.hot[id.0 as usize];
         let prev = h.status;
         if prev != NodeStatus::Idle {
+            // `last` keeps `prev` for `idle_from`.
             h.status = NodeStatus::Idle;
-            if !self.observers.is_empty() {
+            if self.watched {
                 self.notify(id, prev, NodeStatus::Idle, None);
             }
         }
     }
 
     /// Reset the nodes `child_ids[range]` to IDLE if none of them is RUNNING (nothing to halt)
-    /// and nobody observes; `false` (and nothing done) otherwise. The common case of a
-    /// control's `resetChildren`, without a call per child.
+    /// and nobody watches; `false` (and nothing done) otherwise. The common case of a
+    /// control's `resetChildren`, without a call per child. (What each was before, for
+    /// [`TreeState::idle_from`], stays in `Hot::last`.)
     #[inline]
     pub fn reset_if_none_running(&mut self, range: std::ops::Range<usize>) -> bool {
-        if !self.observers.is_empty() {
+        if self.watched {
             return false;
         }
         let kids = &self.child_ids[range];
@@ -189,7 +230,7 @@ impl TreeState {
                 self.set_reason(id, reason);
             }
         }
-        if prev != s && !self.observers.is_empty() {
+        if prev != s && self.watched {
             self.notify(id, prev, s, reason);
         }
     }
@@ -202,7 +243,46 @@ impl TreeState {
         self.nodes[i].reason = reason.map(Arc::from);
     }
 
-    /// Tell the observers (called only when there are some).
+    /// A node returned SKIPPED: BT.CPP keeps its stored status (IDLE) and only tells the
+    /// parent; `last` shows the skip, and what the node was before its reset moves aside.
+    pub fn set_skipped(&mut self, id: NodeId) {
+        let i = id.0 as usize;
+        let last = self.hot[i].last;
+        if last != NodeStatus::Skipped {
+            self.nodes[i].idle_before_skip = last;
+        }
+        self.hot[i].last = NodeStatus::Skipped;
+    }
+
+    /// The status a node had before it was last reset to IDLE (BT.CPP's Groot2 "idle after
+    /// X"); meaningful while the node is IDLE. Derived rather than stored at every reset, so
+    /// that resets stay plain stores: a status other than IDLE is only ever set together with
+    /// `last`, and a reset leaves `last` alone — only a skip overwrites it.
+    pub fn idle_from(&self, id: NodeId) -> NodeStatus {
+        let i = id.0 as usize;
+        match self.hot[i].last {
+            NodeStatus::Skipped => self.nodes[i].idle_before_skip,
+            s => s,
+        }
+    }
+
+    /// Call after observers were added or removed, or the inspector's hooks changed: keeps
+    /// `watched`, and sends hooked nodes down the guarded tick path (the fast path never
+    /// looks at hooks).
+    pub fn watch_changed(&mut self) {
+        self.watched = !self.observers.is_empty() || self.hooks.transitions;
+        if std::mem::take(&mut self.hooks.changed) {
+            for (i, h) in self.hot.iter_mut().enumerate() {
+                let id = NodeId(i as u32);
+                h.guarded = h.has_conditions
+                    || h.catch_panics
+                    || self.hooks.pre(id)
+                    || self.hooks.post(id);
+            }
+        }
+    }
+
+    /// Tell the observers and the recording inspector (called only when `watched`).
     #[inline(never)]
     fn notify(&mut self, id: NodeId, from: NodeStatus, to: NodeStatus, reason: Option<&str>) {
         let rec = &self.nodes[id.0 as usize];
@@ -218,6 +298,11 @@ impl TreeState {
         };
         for o in self.observers.iter_mut() {
             o.on_transition(&t);
+        }
+        if self.hooks.transitions
+            && let Some(insp) = self.inspector.as_mut()
+        {
+            insp.on_transition(&t);
         }
     }
 

@@ -11,13 +11,14 @@ use std::time::Duration;
 use crate::blackboard::Blackboard;
 use crate::clock::Clock;
 use crate::error::{TreeError, panic_message};
+use crate::inspector::{self, Hooks, Inspector, TreeView};
 use crate::node::{Node, execute_tick, halt_and_reset};
 use crate::node_id::NodeId;
 use crate::node_kind::NodeKind;
 use crate::observer::Observer;
 use crate::resources::Resources;
-pub use crate::state::Failure;
 use crate::state::TreeState;
+pub use crate::state::{Failure, SubtreeInstance};
 use crate::status::NodeStatus;
 use crate::value::{PortValue, Value};
 
@@ -122,6 +123,17 @@ impl Tree {
         self.state.failed_leaf = None;
         self.failure_view = std::cell::OnceCell::new();
         self.state.errors.clear();
+        if self.state.inspector.is_some() {
+            inspector::poll(&mut self.state);
+        }
+        let status = self.tick_root_once();
+        if self.state.inspector.is_some() {
+            inspector::poll(&mut self.state);
+        }
+        status
+    }
+
+    fn tick_root_once(&mut self) -> NodeStatus {
         let Tree {
             state, behaviors, ..
         } = self;
@@ -137,6 +149,48 @@ impl Tree {
                 NodeStatus::Failure
             }
         }
+    }
+
+    /// Let the inspector look at the tree now (the tree does it before and after every root
+    /// tick; a host that stops ticking but keeps a debugger connected calls it now and then).
+    pub fn inspect(&mut self) {
+        inspector::poll(&mut self.state);
+    }
+
+    /// Set the tree's inspector (replacing any), e.g. a Groot2 server.
+    pub fn set_inspector(&mut self, insp: Box<dyn Inspector>) {
+        self.state.hooks = Hooks::new(self.state.nodes.len());
+        self.state.inspector = Some(insp);
+        self.state.watch_changed();
+        self.inspect();
+    }
+
+    /// Remove the inspector; every hook goes with it.
+    pub fn take_inspector(&mut self) -> Option<Box<dyn Inspector>> {
+        self.state.hooks.clear();
+        self.state.hooks.transitions = false;
+        self.state.watch_changed();
+        self.state.hooks = Hooks::default();
+        self.state.inspector.take()
+    }
+
+    /// What an inspector sees of the tree: statuses, uids, blackboards, subtree instances.
+    pub fn view(&self) -> TreeView<'_> {
+        TreeView { state: &self.state }
+    }
+
+    pub(crate) fn state(&self) -> &TreeState {
+        &self.state
+    }
+
+    /// BT.CPP's uid of a node (what Groot2 and `.btlog` files name nodes by).
+    pub fn uid(&self, id: NodeId) -> u16 {
+        self.state.nodes[id.0 as usize].uid
+    }
+
+    /// The instances of `<BehaviorTree>`s the tree is made of: the main tree first.
+    pub fn subtrees(&self) -> &[SubtreeInstance] {
+        &self.state.subtrees
     }
 
     /// Halt the whole tree (every RUNNING node gets `halt`).
@@ -288,11 +342,14 @@ impl Tree {
     /// Subscribe to every status transition.
     pub fn add_observer(&mut self, o: Box<dyn Observer>) {
         self.state.observers.push(o);
+        self.state.watch_changed();
     }
 
     /// Remove all observers (flushing is up to them).
     pub fn clear_observers(&mut self) -> Vec<Box<dyn Observer>> {
-        std::mem::take(&mut self.state.observers)
+        let taken = std::mem::take(&mut self.state.observers);
+        self.state.watch_changed();
+        taken
     }
 
     pub fn clock(&self) -> &Arc<dyn Clock> {

@@ -3,6 +3,10 @@
 //!
 //! The tree runs on a virtual clock: after each RUNNING tick it sleeps 10 ms of virtual time
 //! (woken early by timers), as BT.CPP's `Tree::sleep(10ms)`. Output is deterministic.
+//!
+//! `--groot` serves the tree to Groot2 while it ticks (`--period-ms` paces the ticks on the
+//! wall clock too, `--serve-s` keeps serving after the last one); `--btlog` writes its
+//! transitions as a `.btlog` file.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -45,6 +49,12 @@ pub fn build(
 
 /// `tick_once` until the root is not RUNNING, at most `max_ticks` times.
 pub fn tick(tree: &mut Tree, max_ticks: u64) -> TickRun {
+    tick_paced(tree, max_ticks, TICK_PERIOD, false)
+}
+
+/// [`tick`] with `period` of the tree's clock between ticks; with `wall`, the same time passes
+/// on the wall clock too, while the tree keeps answering a debugger.
+pub fn tick_paced(tree: &mut Tree, max_ticks: u64, period: Duration, wall: bool) -> TickRun {
     let mut statuses = Vec::new();
     let mut errors = Vec::new();
     for i in 0..max_ticks {
@@ -58,7 +68,12 @@ pub fn tick(tree: &mut Tree, max_ticks: u64) -> TickRun {
         if s != NodeStatus::Running {
             break;
         }
-        tree.sleep(TICK_PERIOD);
+        let before = tree.clock().now();
+        tree.sleep(period);
+        if wall {
+            let passed = tree.clock().now().saturating_sub(before);
+            crate::monitor::serve_for(tree, passed);
+        }
     }
     TickRun {
         statuses,
@@ -101,13 +116,45 @@ pub fn run(args: &TickArgs) -> Outcome {
             return Outcome::BadInput;
         }
     };
-    let result = tick(&mut tree, args.ticks);
+    let btlog = match &args.btlog {
+        Some(p) => match crate::monitor::open_btlog(p, &mut tree, &registry) {
+            Ok(w) => Some((w, p)),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Outcome::BadInput;
+            }
+        },
+        None => None,
+    };
+    if let Some(at) = &args.groot {
+        crate::monitor::attach_groot(&mut tree, &registry, at);
+    }
+    if !args.serve_s.is_finite() || args.serve_s < 0.0 {
+        eprintln!("error: --serve-s must be a number of seconds ≥ 0");
+        return Outcome::BadInput;
+    }
+    let result = match args.period_ms {
+        Some(ms) => tick_paced(&mut tree, args.ticks, Duration::from_millis(ms), true),
+        None => tick(&mut tree, args.ticks),
+    };
     for (t, f) in &result.errors {
         eprintln!("tick {t}: {}: {}", f.node, f.reason);
     }
     println!("{}", format(&result));
-    match result.statuses.last() {
+    let mut outcome = match result.statuses.last() {
         Some(NodeStatus::Failure) => Outcome::TaskFailure,
         _ => Outcome::Success,
+    };
+    if let Some((w, p)) = btlog
+        && let Err(e) = crate::monitor::finish_btlog(w, p)
+    {
+        eprintln!("error: {e}");
+        outcome = Outcome::BadInput;
     }
+    if args.serve_s > 0.0 {
+        use std::io::Write;
+        let _ = std::io::stdout().flush();
+        crate::monitor::serve_for(&mut tree, Duration::from_secs_f64(args.serve_s));
+    }
+    outcome
 }

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use hoist_engine::{Clock, NodeStatus, Observer, TraceWriter, Transition, Tree, status_view};
+use hoist_engine::{Clock, NodeStatus, Shared, TraceWriter, Tree, status_view};
 use hoist_robot::ArmId;
 
 use super::assembly::Assembly;
@@ -34,17 +34,6 @@ pub struct RunOptions {
 pub struct RunOutcome {
     pub report: Report,
     pub tree: Tree,
-}
-
-/// Lets the run loop take the trace writer back from the tree to flush it.
-struct SharedTrace(Arc<Mutex<Option<TraceWriter<BufWriter<File>>>>>);
-
-impl Observer for SharedTrace {
-    fn on_transition(&mut self, t: &Transition<'_>) {
-        if let Some(w) = self.0.lock().unwrap_or_else(|e| e.into_inner()).as_mut() {
-            w.on_transition(t);
-        }
-    }
 }
 
 fn write_error(path: &std::path::Path, source: std::io::Error) -> RunError {
@@ -77,13 +66,13 @@ pub fn run(
     // A trace that cannot be written costs the run its trace, not its report: the problem is
     // a warning in the report.
     let mut trace_warnings = Vec::new();
-    let trace = Arc::new(Mutex::new(None));
+    let mut trace = None;
     if let Some(p) = &opts.trace {
         match File::create(p) {
             Ok(f) => {
-                *trace.lock().unwrap_or_else(|e| e.into_inner()) =
-                    Some(TraceWriter::new(BufWriter::new(f)));
-                tree.add_observer(Box::new(SharedTrace(trace.clone())));
+                let w = Shared::new(TraceWriter::new(BufWriter::new(f)));
+                tree.add_observer(Box::new(w.clone()));
+                trace = Some(w);
             }
             Err(e) => trace_warnings.push(format!("trace {}: {e}", p.display())),
         }
@@ -206,7 +195,7 @@ pub fn run(
         blackboard: tree.blackboard().root_json(),
     };
     let mut report = report;
-    if let Some(w) = trace.lock().unwrap_or_else(|e| e.into_inner()).take() {
+    if let Some(w) = trace.and_then(|t| t.take()) {
         let p = opts.trace.clone().unwrap_or_default();
         if let Err(e) = w.finish() {
             trace_warnings.push(format!("trace {}: {e}", p.display()));

@@ -14,7 +14,7 @@ use crate::node::Node;
 use crate::node_id::NodeId;
 use crate::registry::{Registry, suggest};
 use crate::resources::Resources;
-use crate::state::TreeState;
+use crate::state::{SubtreeInstance, TreeState};
 use crate::substitution::SubstitutionRules;
 use crate::value::PortType;
 
@@ -124,6 +124,14 @@ impl<'a> Build<'a> {
         };
         self.instantiated.insert(tree_id.to_string());
         self.stack.push(tree_id.to_string());
+        self.state.subtrees.push(SubtreeInstance {
+            tree_id: Arc::from(tree_id),
+            name: Arc::from(""),
+            root: NodeId(self.state.nodes.len() as u32),
+            subtree_node: None,
+            scope: ScopeId::ROOT,
+            attrs: Box::new([]),
+        });
         let at = Place {
             scope: ScopeId::ROOT,
             prefix,

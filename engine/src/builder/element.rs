@@ -15,6 +15,7 @@ use crate::nodes::actions::test_node::TestNode;
 use crate::registry::NodeManifest;
 use crate::script::CompiledScript;
 use crate::state::NodeRecord;
+use crate::status::NodeStatus;
 use crate::substitution::{Substitute, TestNodeConfig};
 
 /// What a substitution rule (tests) makes of a node.
@@ -83,7 +84,9 @@ impl<'a> Build<'a> {
             conditions,
             catch_panics: sub.behavior.catch_panics,
             depth: at.depth as u16,
+            uid: uid as u16,
             reason: None,
+            idle_before_skip: NodeStatus::Idle,
         });
         self.behaviors.push(None);
 

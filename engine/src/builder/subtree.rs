@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use super::build::Build;
 use super::build::Place;
-use super::ports::blackboard_pointer;
+use super::ports::{METADATA_ATTRS, blackboard_pointer};
 use crate::binding::PortBinding;
 use crate::blackboard::ScopeId;
 use crate::document::{Document, Element};
@@ -16,7 +16,8 @@ use crate::node_id::NodeId;
 use crate::node_kind::NodeKind;
 use crate::nodes::decorators::subtree::SubTreeNode;
 use crate::registry::suggest;
-use crate::state::NodeRecord;
+use crate::state::{NodeRecord, SubtreeInstance};
+use crate::status::NodeStatus;
 use crate::value::Value;
 
 /// How a SubTree instance connects its keys to the parent scope.
@@ -113,10 +114,28 @@ impl<'a> Build<'a> {
             conditions,
             catch_panics: false,
             depth: at.depth as u16,
+            uid: uid as u16,
             reason: None,
+            idle_before_skip: NodeStatus::Idle,
         });
         self.behaviors.push(Some(SubTreeNode::boxed(&target)));
 
+        self.state.subtrees.push(SubtreeInstance {
+            tree_id: Arc::from(target.as_str()),
+            name: Arc::from(inner_name.as_str()),
+            root: NodeId(self.state.nodes.len() as u32),
+            subtree_node: Some(id),
+            scope: inner_scope,
+            attrs: el
+                .attrs
+                .iter()
+                .filter(|a| {
+                    !matches!(a.name.as_str(), "ID" | "name")
+                        && !METADATA_ATTRS.contains(&a.name.as_str())
+                })
+                .map(|a| (Arc::from(a.name.as_str()), Arc::from(a.value.as_str())))
+                .collect(),
+        });
         self.instantiated.insert(target.clone());
         self.stack.push(target.clone());
         let inner_prefix = format!("{inner_name}/");

@@ -536,7 +536,8 @@ pub static BUILTINS: &[Builtin] = &[
     },
     Builtin {
         id: "WasEntryUpdated",
-        kind: NodeKind::Condition,
+        // BT.CPP's EntryUpdatedAction is a SyncActionNode: an Action in its models.
+        kind: NodeKind::Action,
         children: ChildCount::None,
         ports: || vec![PortDef::input::<Value>("entry").doc("entry to check")],
         make: |b| {

@@ -7,7 +7,8 @@ use crate::status::NodeStatus;
 use crate::value::Value;
 
 /// Writes `value` into the entry named by `output_key` and returns SUCCESS. `value="{src}"`
-/// copies another entry (FAILURE if it has no value); a literal is stored as a string, or
+/// copies another entry (FAILURE if it has no value, leaving the destination existing but
+/// empty, as BT.CPP does); a literal is stored as a string, or
 /// converted to the type of a typed destination entry.
 ///
 /// Ports: `value` (any, required), `output_key` (inout string: the key to write, required).
@@ -32,7 +33,10 @@ impl SyncAction for SetBlackboard {
         let value = match ctx.port_entry("value") {
             Some(src) => match ctx.entry(src) {
                 Some(v) => v.clone(),
-                None => return Ok(NodeStatus::Failure),
+                None => {
+                    ctx.blackboard().entry_mut(dst).exists = true;
+                    return Ok(NodeStatus::Failure);
+                }
             },
             None => Value::str(ctx.port_literal("value").unwrap_or("")),
         };
