@@ -28,6 +28,10 @@ pub enum Command {
     Nodes(NodesArgs),
     /// Convert a tree between XML and YAML.
     Convert(ConvertArgs),
+    /// Draw a tree as Graphviz DOT, Mermaid or SVG.
+    Draw(DrawArgs),
+    /// Show a recorded .btlog (hoist's or BT.CPP's) in the terminal: statuses over time.
+    Replay(ReplayArgs),
     /// Run scenario tests (scenario files with an `expect:` section).
     Test(TestArgs),
     /// Benchmarks from the command line.
@@ -121,6 +125,20 @@ pub struct RunArgs {
     /// Write a rerun.io recording of the run (needs the `rerun` feature).
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
+    /// Serve the tree to Groot2 (BT.CPP's protocol: ZMQ REP on PORT, PUB on PORT+1); the host
+    /// defaults to 127.0.0.1, port 0 picks a free one.
+    #[arg(long, value_name = "[HOST:]PORT")]
+    pub groot: Option<crate::monitor::HostPort>,
+    /// Write the transitions as a .btlog file (BT.CPP's FileLogger2 format; Groot2 replays it).
+    #[arg(long, value_name = "FILE.btlog")]
+    pub btlog: Option<PathBuf>,
+    /// Serve a web page that shows the run live (tree, statuses, blackboard, plots, log).
+    #[arg(long, value_name = "[HOST:]PORT")]
+    pub monitor: Option<crate::monitor::HostPort>,
+    /// Run the simulator at F times real time so a person can follow (default: as fast as it
+    /// goes).
+    #[arg(long, value_name = "F")]
+    pub pace: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -129,6 +147,45 @@ pub struct ValidateArgs {
     pub trees: Vec<PathBuf>,
     #[command(flatten)]
     pub plugins: PluginArgs,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DrawFormat {
+    /// Graphviz (`dot -Tpng`).
+    Dot,
+    /// Mermaid flowchart (GitHub renders it in Markdown).
+    Mermaid,
+    /// A standalone SVG picture.
+    Svg,
+}
+
+#[derive(Debug, Args)]
+pub struct DrawArgs {
+    /// The tree file (.xml or .yaml); its includes are read too.
+    pub tree: PathBuf,
+    #[arg(long, value_enum, default_value_t = DrawFormat::Svg)]
+    pub format: DrawFormat,
+    /// Draw each SubTree's tree under it instead of apart.
+    #[arg(long)]
+    pub expand: bool,
+    /// Write here instead of stdout.
+    #[arg(long, short)]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub plugins: PluginArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct ReplayArgs {
+    /// The log (BT.CPP's FileLogger2 format).
+    pub log: PathBuf,
+    /// Replay at this many times the recorded speed; 0 prints everything at once.
+    #[arg(long, default_value_t = 0.0)]
+    pub speed: f64,
+    /// After each moment of the log, the whole tree with every node's status, instead of one
+    /// line per transition.
+    #[arg(long)]
+    pub tree: bool,
 }
 
 #[derive(Debug, Args)]

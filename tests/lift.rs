@@ -29,6 +29,7 @@ fn request(tree: &str, scenario: &Path, overrides: &[String]) -> RunRequest {
         report: None,
         record: None,
         quiet: true,
+        watch: Default::default(),
     }
 }
 

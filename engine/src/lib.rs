@@ -246,6 +246,7 @@ pub mod builder;
 pub mod clock;
 mod conditions;
 pub mod document;
+pub mod draw;
 pub mod error;
 pub mod files;
 mod guard;

@@ -3,9 +3,11 @@
 mod bench;
 pub mod common;
 mod convert;
+mod draw;
 mod experiment;
 mod ik;
 mod nodes;
+mod replay;
 mod run;
 mod scenario;
 mod sweep;
@@ -25,6 +27,8 @@ pub fn dispatch(command: Command) -> Outcome {
         Command::Tick(a) => tick::run(&a),
         Command::Nodes(a) => nodes::run(&a),
         Command::Convert(a) => convert::run(&a),
+        Command::Draw(a) => draw::run(&a),
+        Command::Replay(a) => replay::run(&a),
         Command::Test(a) => test::run(&a),
         Command::Bench(a) => bench::run(&a),
         Command::Ik(args) => ik::run(&args),

@@ -4,6 +4,7 @@
 
 use crate::cli::{BackendKind, RunArgs};
 use crate::exit::Outcome;
+use crate::monitor::watch::WatchOptions;
 use crate::report::table;
 use crate::run::{BackendChoice, RunRequest, execute};
 
@@ -43,6 +44,12 @@ pub fn run(args: &RunArgs) -> Outcome {
         report: args.report.clone(),
         record: args.record.clone(),
         quiet: args.quiet,
+        watch: WatchOptions {
+            groot: args.groot.clone(),
+            btlog: args.btlog.clone(),
+            monitor: args.monitor.clone(),
+            pace: args.pace,
+        },
     };
     let result = execute(&req);
     if let Some(m) = &result.message {

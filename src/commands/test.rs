@@ -140,6 +140,7 @@ pub fn run_case(case: &TestCase, plugins: &PluginArgs) -> TestResult {
         report: None,
         record: None,
         quiet: true,
+        watch: Default::default(),
     };
     let result = execute_scenario(&case.scenario, &req);
     let verdict = if result.outcome == Outcome::BadInput {

@@ -90,6 +90,7 @@ fn run_one(settings: &RunSettings, spec: &RunSpec) -> RunRecord {
         report: Some(report_file.clone()),
         record: None,
         quiet: true,
+        watch: Default::default(),
     };
     let result = execute(&req);
     RunRecord {

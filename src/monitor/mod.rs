@@ -2,6 +2,8 @@
 //! files, and the flags' `[HOST:]PORT` addresses. Every output is listed in docs/outputs.md.
 
 pub mod address;
+pub mod watch;
+pub mod web;
 
 use std::fs::File;
 use std::io::BufWriter;

@@ -118,7 +118,7 @@ impl RunWatcher for Recorder {
         }
     }
 
-    fn finished(&mut self, session: &Session, time_s: f64) -> Result<(), String> {
+    fn finished(&mut self, session: &Session, _tree: &Tree, time_s: f64) -> Result<(), String> {
         if self.last_step_s != Some(time_s) {
             self.step(session, time_s);
         }

@@ -16,6 +16,7 @@ use super::watch::{Attach, RunWatcher};
 use crate::cli::PluginArgs;
 use crate::commands::common;
 use crate::exit::Outcome;
+use crate::monitor::watch::{WatchOptions, WatchRun};
 use crate::report::Report;
 use crate::scenario::{self, Scenario, Substitutions};
 
@@ -46,6 +47,8 @@ pub struct RunRequest {
     /// Record the run for the rerun viewer here (needs the `rerun` feature).
     pub record: Option<PathBuf>,
     pub quiet: bool,
+    /// `--groot`, `--btlog`, `--monitor`, `--pace`.
+    pub watch: WatchOptions,
 }
 
 /// How a run ended: the exit code, the report (always; a failure report when the run could not
@@ -123,6 +126,13 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
         Ok(r) => r,
         Err(d) => return RunResult::refused(tree, Outcome::BadInput, d.to_string()),
     };
+    if let Err(e) = req.watch.check() {
+        return RunResult::refused(tree, Outcome::BadInput, e);
+    }
+    let mut watch = req.watch.any().then(|| {
+        let title = tree.display().to_string();
+        WatchRun::new(req.watch.clone(), registry.clone(), title)
+    });
     let clock = Arc::new(BackendClock::new(session.backend.clone()));
     let assembly = Assembly {
         registry,
@@ -136,8 +146,14 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
         quiet: req.quiet,
     };
     // A `&mut dyn` does not shorten its object's lifetime inside an `Option`: coerce each one.
-    let watcher = recorder.as_deref_mut().map(|w| w as &mut dyn RunWatcher);
-    match run(&session, &assembly, &clock, &opts, watcher) {
+    let mut watchers: Vec<&mut dyn RunWatcher> = Vec::new();
+    if let Some(w) = recorder.as_deref_mut() {
+        watchers.push(w);
+    }
+    if let Some(w) = watch.as_mut() {
+        watchers.push(w);
+    }
+    match run(&session, &assembly, &clock, &opts, &mut watchers) {
         Ok(out) => RunResult {
             outcome: if out.report.succeeded() {
                 Outcome::Success

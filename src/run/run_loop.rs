@@ -45,13 +45,13 @@ fn write_error(path: &std::path::Path, source: std::io::Error) -> RunError {
 
 /// Build the tree and run it on the session's back end. The trace is written whatever the
 /// outcome (empty when the tree does not load); the report is returned for the caller to
-/// print and write. `watcher` (the recorder) is told where the run is.
+/// print and write. The `watchers` (the recorder, `--monitor`, ...) are told where the run is.
 pub fn run(
     session: &Session,
     assembly: &Assembly,
     clock: &Arc<BackendClock>,
     opts: &RunOptions,
-    mut watcher: Option<&mut dyn RunWatcher>,
+    watchers: &mut [&mut dyn RunWatcher],
 ) -> Result<RunOutcome, RunError> {
     let wall = Instant::now();
     let mut tree = match assembly.build(&opts.tree) {
@@ -90,16 +90,19 @@ pub fn run(
     let mut ticks = 0u64;
     let mut status = NodeStatus::Idle;
     let period = Duration::from_secs_f64(session.tick_s);
-    if let Some(w) = watcher.as_deref_mut() {
+    for w in watchers.iter_mut() {
         w.started(session, &mut tree, start_s);
     }
     while stop.is_none() {
-        if let Some(w) = watcher.as_deref_mut() {
+        for w in watchers.iter_mut() {
             w.before_tick(session, clock.now_s());
         }
         status = tree.tick_once();
         ticks += 1;
         meter.sample(session);
+        for w in watchers.iter_mut() {
+            w.after_tick(session, &tree, clock.now_s());
+        }
         if status != NodeStatus::Running {
             break;
         }
@@ -142,7 +145,10 @@ pub fn run(
         progress.actions(&lock(&session.context.log).pulls);
     }
     progress.finish();
-    let watched = watcher.map(|w| w.finished(session, clock.now_s()));
+    let watched: Vec<Result<(), String>> = watchers
+        .iter_mut()
+        .map(|w| w.finished(session, &tree, clock.now_s()))
+        .collect();
     if !opts.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         eprint!("{}", status_view(&tree));
     }
@@ -165,9 +171,9 @@ pub fn run(
         })
     });
     let mut records = read_log(&lock(&session.context.log));
-    if let Some(Err(e)) = watched {
-        records.warnings.push(e);
-    }
+    records
+        .warnings
+        .extend(watched.into_iter().filter_map(Result::err));
     let mut summary = Summary::from_records(&records.pulls, records.tumble.as_ref());
     summary.sim_time_s = clock.now_s() - start_s;
     summary.wall_time_s = wall.elapsed().as_secs_f64();

@@ -14,8 +14,10 @@ pub trait RunWatcher {
     fn started(&mut self, session: &Session, tree: &mut Tree, time_s: f64);
     /// A tick is about to start.
     fn before_tick(&mut self, session: &Session, time_s: f64);
+    /// A tick is over.
+    fn after_tick(&mut self, _session: &Session, _tree: &Tree, _time_s: f64) {}
     /// The run is over, however it ended. An error becomes a warning of the report.
-    fn finished(&mut self, session: &Session, time_s: f64) -> Result<(), String>;
+    fn finished(&mut self, session: &Session, tree: &Tree, time_s: f64) -> Result<(), String>;
 }
 
 /// Attached to a run's back end and skill context when the session is made; the default
