@@ -234,3 +234,53 @@ fn a_breakpoint_holds_the_tree_until_the_client_unlocks_it() {
     // 30 cycles of 10 ms, and the client held the tree 800 ms at the breakpoint.
     assert!(took > Duration::from_millis(1000), "ticking took {took:?}");
 }
+
+/// Clients that send raw bytes, a short header, a wrong protocol id, an unknown request,
+/// malformed JSON, or vanish before their reply (tests/peers/groot2_bad_clients.py): each is
+/// answered or dropped, said once, and the tree and the server go on.
+#[test]
+fn bad_groot2_clients_are_said_once_and_the_tree_goes_on() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let xml = dir.path().join("count.xml");
+    std::fs::write(&xml, BREAKPOINT_TREE).unwrap();
+    let registry = Registry::new();
+    let mut tree = tick::build(&registry, &xml, None).unwrap();
+    tree.set("n", 0i64).unwrap();
+    let said = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+    let sink = said.clone();
+    let groot = Groot2Publisher::start(
+        &tree,
+        &registry,
+        Groot2Options {
+            port: 0,
+            warn: Box::new(move |m| sink.lock().unwrap().push(m.to_string())),
+            ..Groot2Options::default()
+        },
+    )
+    .expect("binds");
+    let port = groot.port().to_string();
+    tree.set_inspector(Box::new(groot));
+    let Some(child) = python_peer("groot2_bad_clients.py", &[&port]) else {
+        return;
+    };
+    let (out, code) = serve_until_done(std::slice::from_mut(&mut tree), child);
+    if code == Some(77) {
+        eprintln!("{out}");
+        return;
+    }
+    assert_eq!(code, Some(0), "the server did not serve on:\n{out}");
+    let run = tick::tick(&mut tree, 1000);
+    assert_eq!(run.statuses.last(), Some(&NodeStatus::Failure), "{out}");
+    assert_eq!(tree.get("n").and_then(|v| v.as_f64()), Some(30.0));
+    let said = said.lock().unwrap().clone();
+    let mut unique = said.clone();
+    unique.sort();
+    unique.dedup();
+    assert_eq!(unique.len(), said.len(), "a warning said twice: {said:#?}");
+    for what in ["header", "protocol 1", "cannot answer"] {
+        assert!(
+            said.iter().any(|m| m.contains(what)),
+            "nothing said about {what:?}: {said:#?}"
+        );
+    }
+}

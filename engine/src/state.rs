@@ -274,10 +274,8 @@ impl TreeState {
         if std::mem::take(&mut self.hooks.changed) {
             for (i, h) in self.hot.iter_mut().enumerate() {
                 let id = NodeId(i as u32);
-                h.guarded = h.has_conditions
-                    || h.catch_panics
-                    || self.hooks.pre(id)
-                    || self.hooks.post(id);
+                h.guarded =
+                    h.has_conditions || h.catch_panics || self.hooks.pre(id) || self.hooks.post(id);
             }
         }
     }

@@ -45,7 +45,7 @@ pub fn handle(
     let header = RequestHeader::parse(parts[0]).expect("checked above");
     let reply = header.reply(tree_id).to_vec();
     let Some(kind) = RequestType::from_byte(header.kind) else {
-        return error("Request not recognized");
+        return refused(shared, error("Request not recognized"));
     };
     let second = || -> Result<&[u8], Vec<Vec<u8>>> {
         match parts {
@@ -170,7 +170,23 @@ pub fn handle(
         }
         RequestType::BreakpointReached => Err(error("Request not recognized")),
     })();
-    result.unwrap_or_else(|e| e)
+    result.unwrap_or_else(|e| refused(shared, e))
+}
+
+/// An error reply, said once (whatever the request) so a confused client shows up in the log
+/// without flooding it.
+fn refused(shared: &Shared, reply: Vec<Vec<u8>>) -> Vec<Vec<u8>> {
+    let why = reply
+        .get(1)
+        .map(|m| String::from_utf8_lossy(m).into_owned())
+        .unwrap_or_default();
+    let mut st = shared.lock();
+    shared.warn_once(
+        &mut st,
+        "refused",
+        &format!("a Groot2 client sent a request this server cannot answer ({why}); answered with an error"),
+    );
+    reply
 }
 
 fn position(i: i64) -> Result<Position, Vec<Vec<u8>>> {
