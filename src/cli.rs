@@ -126,8 +126,9 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
     /// Serve the tree to Groot2 (BT.CPP's protocol: ZMQ REP on PORT, PUB on PORT+1); the host
-    /// defaults to 127.0.0.1, port 0 picks a free one.
-    #[arg(long, value_name = "[HOST:]PORT")]
+    /// defaults to 127.0.0.1, port 0 picks a free one, `--groot` alone is 127.0.0.1:1667
+    /// (Groot2's default).
+    #[arg(long, value_name = "[HOST:]PORT", num_args = 0..=1, default_missing_value = "1667")]
     pub groot: Option<crate::monitor::HostPort>,
     /// Write the transitions as a .btlog file (BT.CPP's FileLogger2 format; Groot2 replays it).
     #[arg(long, value_name = "FILE.btlog")]
@@ -195,8 +196,9 @@ pub struct TickArgs {
     #[arg(long, default_value_t = 1000)]
     pub ticks: u64,
     /// Serve the tree to Groot2 (BT.CPP's protocol: ZMQ REP on PORT, PUB on PORT+1); the host
-    /// defaults to 127.0.0.1, port 0 picks a free one.
-    #[arg(long, value_name = "[HOST:]PORT")]
+    /// defaults to 127.0.0.1, port 0 picks a free one, `--groot` alone is 127.0.0.1:1667
+    /// (Groot2's default).
+    #[arg(long, value_name = "[HOST:]PORT", num_args = 0..=1, default_missing_value = "1667")]
     pub groot: Option<crate::monitor::HostPort>,
     /// Between ticks, let MS milliseconds pass on the tree's clock and on the wall clock (so a
     /// person or a tool can follow); without it ticks follow each other at once, 10 ms apart on
