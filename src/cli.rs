@@ -5,11 +5,23 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+/// What every command reads from the environment (shown under `--help`).
+pub const ENVIRONMENT_HELP: &str = "\
+Environment:
+  HOIST_LOG          diagnostics of the skills and planners on stderr, as a tracing filter
+                     (HOIST_LOG=debug, HOIST_LOG=hoist_skills=debug)
+  HOIST_PLUGIN_PATH  skill plugins loaded before --plugin: a ':'-separated list of libraries
+                     and directories (every *.so directly in a directory, in name order)
+
+A TREE or scenario FILE given as '-' is read from standard input.
+Exit status: 0 success, 1 a task or test failed, 2 bad input.";
+
 #[derive(Debug, Parser)]
 #[command(
     name = "hoist",
     version,
-    about = "Behaviour trees for robots; a dual-arm UR3e that flips heavy plates with crane pulley blocks"
+    about = "Behaviour trees for robots; a dual-arm UR3e that flips heavy plates with crane pulley blocks",
+    after_help = ENVIRONMENT_HELP
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -44,6 +56,44 @@ pub enum Command {
     Ur3e(Ur3eArgs),
     /// Scenario files: `show` prints one resolved, every default filled in.
     Scenario(ScenarioArgs),
+    /// Print the JSON Schema of scenario files, robot files or YAML trees (for editors).
+    Schema(SchemaArgs),
+    /// Print a shell completion script.
+    Completions(CompletionsArgs),
+    /// Print the man page (roff), or write one page per command into a directory.
+    Man(ManArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SchemaKind {
+    /// Scenario files (scenarios/*.yaml).
+    Scenario,
+    /// Robot files (`--robot` of `hoist run --backend ur3e`).
+    Robot,
+    /// YAML trees, for the registered nodes (built-ins, the crane skills, plugins).
+    Tree,
+}
+
+#[derive(Debug, Args)]
+pub struct SchemaArgs {
+    #[arg(value_enum)]
+    pub what: SchemaKind,
+    #[command(flatten)]
+    pub plugins: PluginArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct CompletionsArgs {
+    /// bash, elvish, fish, powershell or zsh.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
+}
+
+#[derive(Debug, Args)]
+pub struct ManArgs {
+    /// Write hoist.1 and one hoist-COMMAND.1 per command into this directory instead.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -57,6 +107,7 @@ pub enum ScenarioCommand {
     /// Print the scenario as the run will use it: every default filled in, in the file's
     /// units (mm, deg, kg, N, s). Exit 2 with every problem of the file if it does not load.
     Show {
+        /// The scenario file (`-`: standard input).
         file: PathBuf,
         /// Override a scenario value first, e.g. `planner.threshold_deg=55`; repeatable.
         #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -95,9 +146,9 @@ pub enum BackendKind {
 
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// The tree file (.xml or .yaml).
+    /// The tree file (.xml or .yaml; `-`: standard input).
     pub tree: PathBuf,
-    /// Scenario file (default: the plywood board).
+    /// Scenario file (default: the plywood board; `-`: standard input).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
     #[arg(long, value_enum, default_value_t = BackendKind::Sim)]
@@ -119,7 +170,8 @@ pub struct RunArgs {
     /// Seed for every randomised part of the run (overrides `planner.seed`).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// No console view or progress, only the final table.
+    /// Print no live tree view or progress on stderr, only the final report table on stdout
+    /// (errors are still printed).
     #[arg(long)]
     pub quiet: bool,
     /// Write a rerun.io recording of the run (needs the `rerun` feature).
@@ -142,10 +194,32 @@ pub struct RunArgs {
     pub pace: Option<f64>,
 }
 
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    /// Lines for people (problems on stderr).
+    Text,
+    /// One JSON document on stdout.
+    Json,
+    /// JUnit XML on stdout, as CI systems read it.
+    Junit,
+}
+
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
+    /// Tree files (.xml or .yaml; `-`: standard input).
     #[arg(required = true)]
     pub trees: Vec<PathBuf>,
+    /// Also warn about what hoist accepts but BehaviorTree.CPP 4 does not run the same
+    /// (`{@key}` SubTree remappings, a missing BTCPP_format, BT.CPP 3 node names). Warnings
+    /// alone exit 0.
+    #[arg(long)]
+    pub btcpp: bool,
+    /// Check the trees against a Groot2 palette (a file with a <TreeNodesModel>) instead of
+    /// the registered skills and plugins: the engine's built-ins plus the palette's nodes.
+    #[arg(long, value_name = "FILE.xml")]
+    pub models: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+    pub format: ReportFormat,
     #[command(flatten)]
     pub plugins: PluginArgs,
 }
@@ -191,6 +265,7 @@ pub struct ReplayArgs {
 
 #[derive(Debug, Args)]
 pub struct TickArgs {
+    /// The tree file (.xml or .yaml; `-`: standard input).
     pub tree: PathBuf,
     /// Tick at most this many times.
     #[arg(long, default_value_t = 1000)]
@@ -217,6 +292,8 @@ pub struct TickArgs {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum NodesFormat {
+    /// A table for people: ID, kind, source, children, ports.
+    Table,
     /// BehaviorTree.CPP's TreeNodesModel XML (Groot2 imports it).
     Groot,
     Json,
@@ -226,8 +303,9 @@ pub enum NodesFormat {
 
 #[derive(Debug, Args)]
 pub struct NodesArgs {
-    #[arg(long, value_enum, default_value_t = NodesFormat::Groot)]
-    pub format: NodesFormat,
+    /// Default: `table` on a terminal, `groot` otherwise (in a pipe or a file).
+    #[arg(long, value_enum)]
+    pub format: Option<NodesFormat>,
     #[command(flatten)]
     pub plugins: PluginArgs,
 }
@@ -240,6 +318,7 @@ pub enum TreeFormat {
 
 #[derive(Debug, Args)]
 pub struct ConvertArgs {
+    /// The tree file (.xml or .yaml; `-`: standard input).
     pub tree: PathBuf,
     #[arg(long, value_enum)]
     pub to: TreeFormat,
@@ -247,11 +326,16 @@ pub struct ConvertArgs {
 
 #[derive(Debug, Args)]
 pub struct TestArgs {
-    /// Scenario files or folders of them (default: scenarios/).
+    /// Scenario files or folders of them (default: scenarios/; `-`: one scenario on standard
+    /// input).
     pub paths: Vec<PathBuf>,
     /// Parallel jobs (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// `json` or `junit`: the results as one document on stdout (progress lines go to
+    /// stderr).
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+    pub format: ReportFormat,
     #[command(flatten)]
     pub plugins: PluginArgs,
 }
@@ -360,7 +444,7 @@ pub struct SweepArgs {
     /// Print the distribution (defaults, file and --dist applied) as YAML and exit.
     #[arg(long)]
     pub show_distribution: bool,
-    /// No progress bar or per-world lines.
+    /// Print no progress bar or per-world lines, only the summary.
     #[arg(long)]
     pub quiet: bool,
     #[command(flatten)]
@@ -412,7 +496,7 @@ pub struct PaperArgs {
     /// The first seed; run k uses seed + k.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// No progress bar or per-run lines.
+    /// Print no progress bar or per-run lines, only the tables' paths.
     #[arg(long)]
     pub quiet: bool,
     #[command(flatten)]

@@ -5,14 +5,17 @@
 //! crates; this crate only assembles them. With the `rerun` feature, `record` writes a run
 //! as a rerun.io recording (`hoist run --record FILE.rrd`).
 
+pub mod btcpp;
 pub mod cli;
 pub mod commands;
 pub mod exit;
 pub mod experiment;
 pub mod monitor;
+pub mod palette;
 pub mod plots;
 #[cfg(feature = "rerun")]
 pub mod record;
 pub mod report;
 pub mod run;
 pub mod scenario;
+pub mod schema;

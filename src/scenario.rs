@@ -106,14 +106,52 @@ impl Scenario {
 pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/plywood.yaml");
 
 /// Read and load `path` (a regular file of at most `hoist_config::limits::MAX_FILE_BYTES`),
-/// with `--set` overrides applied before validation.
+/// with `--set` overrides applied before validation. The path `-` reads standard input (named
+/// `<stdin>` in messages; its relative paths resolve against the current directory).
 pub fn load(path: &Path, overrides: &[String]) -> Result<Scenario, ScenarioError> {
+    if path == Path::new("-") {
+        let source = read_stdin().map_err(|p| ScenarioError::Invalid(Problems(vec![p])))?;
+        return load_str(&source, Path::new(STDIN_NAME), Path::new("."), overrides);
+    }
     let source =
         hoist_config::read_text(path).map_err(|p| ScenarioError::Invalid(Problems(vec![p])))?;
     let dir = path.parent().unwrap_or(Path::new("."));
     let mut s = load_str(&source, path, dir, overrides)?;
     s.source = Some(path.to_owned());
     Ok(s)
+}
+
+/// What messages call a scenario read from standard input.
+pub const STDIN_NAME: &str = "<stdin>";
+
+/// Standard input as text, within the size limit of a file.
+fn read_stdin() -> Result<String, Problem> {
+    use std::io::Read;
+    let limit = hoist_config::limits::MAX_FILE_BYTES;
+    let fail = |message: String| Problem {
+        at: Location {
+            source: STDIN_NAME.to_owned(),
+            line_col: None,
+        },
+        key: String::new(),
+        message,
+    };
+    let mut bytes = Vec::new();
+    std::io::stdin()
+        .take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| fail(format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > limit {
+        return Err(fail(format!(
+            "larger than the {limit} bytes a file may have"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        fail(format!(
+            "not UTF-8: byte {} is not valid",
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 /// Load the shipped default scenario (plywood) with overrides.

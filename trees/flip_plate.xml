@@ -8,8 +8,10 @@
 
   Settings come from the scenario through the root blackboard (@threshold_deg, @weights,
   @goal_samples, @v_max_mm_s, @gamma_deg, @push_force_max_n, @hand_force_max_n, @tilt_step_deg):
-  edit them there, or write a number here instead. LiftPlate outputs @tilt_deg (the measured tilt)
-  and @holding_arm; ReturnRope writes @final_tilt_deg (measured by the camera).
+  edit them there, or write a number here instead. The SubTree element remaps LiftPlate's ports
+  to the root keys of the same names (this is the root tree, so {key} is the root's key), its
+  outputs tilt_deg (the measured tilt) and holding_arm among them; ReturnRope writes
+  @final_tilt_deg (measured by the camera).
 
   `hoist run trees/flip_plate.xml` runs it on the default scenario (the plywood board).
 -->
@@ -18,7 +20,7 @@
 
   <BehaviorTree ID="FlipPlate">
     <Sequence name="flip">
-      <SubTree ID="LiftPlate" name="lift"/>
+      <SubTree ID="LiftPlate" name="lift" threshold_deg="{threshold_deg}" weights="{weights}" goal_samples="{goal_samples}" hand_force_max_n="{hand_force_max_n}" tilt_deg="{tilt_deg}" holding_arm="{holding_arm}"/>
       <TumblePush name="tumble" tilt_deg="{@tilt_deg}" pushing_arm="left" v_max_mm_s="{@v_max_mm_s}" gamma_deg="{@gamma_deg}" push_force_max_n="{@push_force_max_n}" hand_force_max_n="{@hand_force_max_n}" tilt_step_deg="{@tilt_step_deg}" end_tilt_deg="{end_tilt_deg}"/>
       <ReturnRope name="return" tilt_deg="{end_tilt_deg}" hand_force_max_n="{@hand_force_max_n}" final_tilt_deg="{@final_tilt_deg}"/>
     </Sequence>

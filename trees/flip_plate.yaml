@@ -12,6 +12,6 @@ trees:
     Sequence:
       name: flip
       children:
-        - SubTree: {ID: LiftPlate, name: lift}
+        - SubTree: {ID: LiftPlate, name: lift, threshold_deg: "{threshold_deg}", weights: "{weights}", goal_samples: "{goal_samples}", hand_force_max_n: "{hand_force_max_n}", tilt_deg: "{tilt_deg}", holding_arm: "{holding_arm}"}
         - TumblePush: {name: tumble, tilt_deg: "{@tilt_deg}", pushing_arm: left, v_max_mm_s: "{@v_max_mm_s}", gamma_deg: "{@gamma_deg}", push_force_max_n: "{@push_force_max_n}", hand_force_max_n: "{@hand_force_max_n}", tilt_step_deg: "{@tilt_step_deg}", end_tilt_deg: "{end_tilt_deg}"}
         - ReturnRope: {name: return, tilt_deg: "{end_tilt_deg}", hand_force_max_n: "{@hand_force_max_n}", final_tilt_deg: "{@final_tilt_deg}"}

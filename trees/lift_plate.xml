@@ -10,14 +10,17 @@
   The loop ends when the tilt reaches the threshold (less `tolerance_deg`), or when two turns in
   a row pulled nothing (neither arm can go on: the rope stays held), or after `max_turns`.
 
-  Settings come from the scenario through the root blackboard (@threshold_deg, @weights,
-  @goal_samples, @hand_force_max_n); flip_plate.xml includes this file and runs LiftPlate as a
-  SubTree. Outputs: @tilt_deg (the measured tilt) and @holding_arm (the arm that pulled last and
-  holds the rope).
+  Settings come from the scenario through the root blackboard (threshold_deg, weights,
+  goal_samples, hand_force_max_n): the calling tree remaps them to LiftPlate's ports, as it
+  remaps the outputs tilt_deg (the measured tilt) and holding_arm (the arm that pulled last and
+  holds the rope); flip_plate.xml includes this file and runs LiftPlate as a SubTree. The
+  remapping is written where LiftPlate is used, from the root tree with {key}: a model default
+  "{@key}" would work in hoist but make BehaviorTree.CPP 4 create a key named "@key"
+  (docs/btcpp.md).
 -->
 <root BTCPP_format="4" main_tree_to_execute="LiftPlateMain">
   <BehaviorTree ID="LiftPlateMain">
-    <SubTree ID="LiftPlate"/>
+    <SubTree ID="LiftPlate" threshold_deg="{threshold_deg}" weights="{weights}" goal_samples="{goal_samples}" hand_force_max_n="{hand_force_max_n}" tilt_deg="{tilt_deg}" holding_arm="{holding_arm}"/>
   </BehaviorTree>
 
   <BehaviorTree ID="LiftPlate">
@@ -66,16 +69,16 @@
 
   <TreeNodesModel>
     <SubTree ID="LiftPlate">
-      <input_port name="threshold_deg" default="{@threshold_deg}">stop lifting at this tilt (deg)</input_port>
-      <input_port name="weights" default="{@weights}">ω of Q = ω·f: length;load;grasps</input_port>
-      <input_port name="goal_samples" default="{@goal_samples}">goals sampled per action</input_port>
-      <input_port name="hand_force_max_n" default="{@hand_force_max_n}">hand force limit (N)</input_port>
+      <input_port name="threshold_deg">stop lifting at this tilt (deg)</input_port>
+      <input_port name="weights">ω of Q = ω·f: length;load;grasps</input_port>
+      <input_port name="goal_samples">goals sampled per action</input_port>
+      <input_port name="hand_force_max_n">hand force limit (N)</input_port>
       <input_port name="first_arm" default="right">the arm that pulls first</input_port>
       <input_port name="tolerance_deg" default="2">stop this far below the threshold (deg)</input_port>
       <input_port name="max_turns" default="20">most actions before giving up</input_port>
       <input_port name="grasp_point_attempts" default="3">initial grasp points an arm tries per turn</input_port>
-      <output_port name="tilt_deg" default="{@tilt_deg}">the measured tilt (deg)</output_port>
-      <output_port name="holding_arm" default="{@holding_arm}">the arm that pulled last (it holds the rope)</output_port>
+      <output_port name="tilt_deg">the measured tilt (deg)</output_port>
+      <output_port name="holding_arm">the arm that pulled last (it holds the rope)</output_port>
     </SubTree>
   </TreeNodesModel>
 </root>

@@ -5,7 +5,7 @@ BTCPP_format: 4
 main_tree_to_execute: LiftPlateMain
 trees:
   LiftPlateMain:
-    SubTree: {ID: LiftPlate}
+    SubTree: {ID: LiftPlate, threshold_deg: "{threshold_deg}", weights: "{weights}", goal_samples: "{goal_samples}", hand_force_max_n: "{hand_force_max_n}", tilt_deg: "{tilt_deg}", holding_arm: "{holding_arm}"}
   LiftPlate:
     Sequence:
       name: lift
@@ -60,13 +60,13 @@ models:
   - kind: SubTree
     ID: LiftPlate
     ports:
-      - {input_port: threshold_deg, default: "{@threshold_deg}", description: "stop lifting at this tilt (deg)"}
-      - {input_port: weights, default: "{@weights}", description: "ω of Q = ω·f: length;load;grasps"}
-      - {input_port: goal_samples, default: "{@goal_samples}", description: "goals sampled per action"}
-      - {input_port: hand_force_max_n, default: "{@hand_force_max_n}", description: "hand force limit (N)"}
+      - {input_port: threshold_deg, description: "stop lifting at this tilt (deg)"}
+      - {input_port: weights, description: "ω of Q = ω·f: length;load;grasps"}
+      - {input_port: goal_samples, description: "goals sampled per action"}
+      - {input_port: hand_force_max_n, description: "hand force limit (N)"}
       - {input_port: first_arm, default: right, description: "the arm that pulls first"}
       - {input_port: tolerance_deg, default: 2, description: "stop this far below the threshold (deg)"}
       - {input_port: max_turns, default: 20, description: "most actions before giving up"}
       - {input_port: grasp_point_attempts, default: 3, description: "initial grasp points an arm tries per turn"}
-      - {output_port: tilt_deg, default: "{@tilt_deg}", description: "the measured tilt (deg)"}
-      - {output_port: holding_arm, default: "{@holding_arm}", description: "the arm that pulled last (it holds the rope)"}
+      - {output_port: tilt_deg, description: "the measured tilt (deg)"}
+      - {output_port: holding_arm, description: "the arm that pulled last (it holds the rope)"}

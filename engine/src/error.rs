@@ -43,6 +43,16 @@ fn did_you_mean(s: &Option<String>) -> String {
     }
 }
 
+/// "did you mean", or for a BehaviorTree.CPP 3 name its version 4 replacement.
+fn unknown_node_hint(id: &str, s: &Option<String>) -> String {
+    match (crate::registry::btcpp4_name(id), s) {
+        (Some(v4), Some(s)) if v4 == s => {
+            format!(": that is BehaviorTree.CPP 3's name; BT.CPP 4 and hoist call it \"{v4}\"")
+        }
+        _ => did_you_mean(s),
+    }
+}
+
 /// What is wrong (the message of a [`Diagnostic`]).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Problem {
@@ -57,7 +67,7 @@ pub enum Problem {
     /// The file parses but does not have the shape of a tree file.
     #[error("{reason}")]
     BadStructure { reason: String },
-    #[error("unknown node ID \"{id}\"{}", did_you_mean(.suggestion))]
+    #[error("unknown node ID \"{id}\"{}", unknown_node_hint(.id, .suggestion))]
     UnknownNode {
         id: String,
         suggestion: Option<String>,

@@ -236,6 +236,9 @@ impl Registry {
 
     /// The registered ID closest to `id` (for "did you mean").
     pub fn suggest(&self, id: &str) -> Option<String> {
+        if let Some(v4) = btcpp4_name(id).filter(|v4| self.contains(v4)) {
+            return Some(v4.to_owned());
+        }
         suggest(id, self.nodes.keys().map(String::as_str))
     }
 
@@ -272,6 +275,23 @@ impl Registry {
     pub(crate) fn manifests_mut(&mut self) -> impl Iterator<Item = &mut NodeManifest> {
         self.nodes.values_mut().map(Arc::make_mut)
     }
+}
+
+/// Node IDs of BehaviorTree.CPP 3 that version 4 renamed or replaced, with the version 4
+/// node to use: an unknown-node message names the replacement instead of a look-alike.
+pub const BTCPP3_NAMES: &[(&str, &str)] = &[
+    ("SequenceStar", "SequenceWithMemory"),
+    ("SubTreePlus", "SubTree"),
+    ("RetryUntilSuccesful", "RetryUntilSuccessful"),
+    ("BlackboardCheckInt", "ScriptCondition"),
+    ("BlackboardCheckDouble", "ScriptCondition"),
+    ("BlackboardCheckString", "ScriptCondition"),
+    ("BlackboardCheckBool", "ScriptCondition"),
+];
+
+/// The BehaviorTree.CPP 4 replacement of a version 3 node ID.
+pub fn btcpp4_name(id: &str) -> Option<&'static str> {
+    BTCPP3_NAMES.iter().find(|(v3, _)| *v3 == id).map(|(_, v4)| *v4)
 }
 
 /// The candidate closest to `word` by edit distance, if it is close enough to be a typo.

@@ -190,6 +190,11 @@ pub trait PortValue: Sized + Clone + Send + Sync + 'static {
     fn strongly_typed() -> bool {
         true
     }
+    /// The literals a port of this type accepts when they are a fixed set (an enum's names),
+    /// shown in node models and schemas; empty when any literal that parses will do.
+    fn allowed_values() -> &'static [&'static str] {
+        &[]
+    }
 }
 
 /// Declare a structured Rust type as a port type (a rope model, ranked goal pairs, poses...).
@@ -409,6 +414,9 @@ impl PortValue for NodeStatus {
     fn parse(s: &str) -> Result<Self, String> {
         s.parse()
     }
+    fn allowed_values() -> &'static [&'static str] {
+        &["IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"]
+    }
 }
 
 /// An untyped port (BT.CPP's `AnyTypeAllowed`): takes whatever is there.
@@ -518,6 +526,8 @@ pub struct PortType {
     pub name: &'static str,
     pub id: TypeId,
     pub strongly_typed: bool,
+    /// [`PortValue::allowed_values`] of the type.
+    pub allowed: &'static [&'static str],
     parse: fn(&str) -> Result<Value, String>,
 }
 
@@ -531,6 +541,7 @@ impl PortType {
             name: T::type_name(),
             id: TypeId::of::<T>(),
             strongly_typed: T::strongly_typed(),
+            allowed: T::allowed_values(),
             parse: parse_as::<T>,
         }
     }

@@ -4,17 +4,20 @@ mod bench;
 pub mod common;
 mod convert;
 mod draw;
+pub mod junit;
 mod experiment;
 mod ik;
 mod nodes;
 mod replay;
 mod run;
 mod scenario;
+mod schema;
+pub mod shell;
 mod sweep;
 pub mod test;
 pub mod tick;
 mod ur3e;
-mod validate;
+pub mod validate;
 
 use crate::cli::Command;
 use crate::exit::Outcome;
@@ -35,5 +38,8 @@ pub fn dispatch(command: Command) -> Outcome {
         Command::Experiment(a) => experiment::run(&a),
         Command::Ur3e(args) => ur3e::run(args),
         Command::Scenario(a) => scenario::run(&a),
+        Command::Schema(a) => schema::run(&a),
+        Command::Completions(a) => shell::run_completions(&a),
+        Command::Man(a) => shell::run_man(&a),
     }
 }

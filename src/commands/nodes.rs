@@ -1,5 +1,10 @@
-//! `hoist nodes [--format groot|json|yaml-schema]`: the models of every registered node.
+//! `hoist nodes [--format table|groot|json|yaml-schema]`: the models of every registered
+//! node; a table on a terminal, Groot2's XML in a pipe unless `--format` says otherwise.
 
+use std::io::IsTerminal;
+
+use comfy_table::{ContentArrangement, Table};
+use hoist_engine::Registry;
 use hoist_engine::models::{models_json, tree_nodes_model_xml, yaml_schema};
 
 use crate::cli::{NodesArgs, NodesFormat};
@@ -15,7 +20,13 @@ pub fn run(args: &NodesArgs) -> Outcome {
             return Outcome::BadInput;
         }
     };
-    match args.format {
+    let format = args.format.unwrap_or(if std::io::stdout().is_terminal() {
+        NodesFormat::Table
+    } else {
+        NodesFormat::Groot
+    });
+    match format {
+        NodesFormat::Table => print!("{}", table(&registry)),
         NodesFormat::Groot => print!("{}", tree_nodes_model_xml(&registry, true)),
         NodesFormat::Json => {
             // The node models, and what each plugin's header said about its build.
@@ -42,4 +53,54 @@ pub fn run(args: &NodesArgs) -> Outcome {
         ),
     }
     Outcome::Success
+}
+
+/// One row per node: ID, kind, where it comes from, its children and its ports (`name:type`,
+/// `?` optional, `=default`, `->` output, `<->` in and out).
+pub fn table(registry: &Registry) -> String {
+    let mut t = Table::new();
+    t.load_style(comfy_table::presets::UTF8_FULL_CONDENSED)
+        .set_content_arrangement(ContentArrangement::Dynamic)
+        .set_header(["ID", "kind", "source", "children", "ports"]);
+    if let Some((w, _)) = terminal_width() {
+        t.set_width(w);
+    }
+    for m in registry.manifests() {
+        let ports: Vec<String> = m
+            .ports
+            .iter()
+            .map(|p| {
+                let arrow = match p.direction {
+                    hoist_engine::PortDirection::In => "",
+                    hoist_engine::PortDirection::Out => "-> ",
+                    hoist_engine::PortDirection::InOut => "<-> ",
+                };
+                let mut s = format!("{arrow}{}: {}", p.name, p.ty.name);
+                if let Some(d) = p.default {
+                    s.push_str(&format!(" = {d}"));
+                } else if !p.required && p.direction.is_input() {
+                    s.push_str(" (optional)");
+                }
+                s
+            })
+            .collect();
+        let children = match m.children {
+            hoist_engine::ChildCount::None => "-".to_owned(),
+            c => c.describe(),
+        };
+        t.add_row([
+            m.id.clone(),
+            m.kind.as_str().to_owned(),
+            m.source.clone(),
+            children,
+            ports.join("\n"),
+        ]);
+    }
+    format!("{t}\n")
+}
+
+/// Columns of the terminal, from `COLUMNS` (comfy-table is built without terminal queries).
+fn terminal_width() -> Option<(u16, u16)> {
+    let w = std::env::var("COLUMNS").ok()?.parse().ok()?;
+    Some((w, 0))
 }

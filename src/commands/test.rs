@@ -16,7 +16,8 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use crate::cli::{PluginArgs, TestArgs};
+use crate::cli::{PluginArgs, ReportFormat, TestArgs};
+use crate::commands::junit::{self, Case, CaseOutcome};
 use crate::exit::Outcome;
 use crate::run::{BackendChoice, RunRequest, execute_scenario};
 use crate::scenario::{self, Scenario};
@@ -46,6 +47,8 @@ pub enum Verdict {
 #[derive(Clone, Debug)]
 pub struct TestResult {
     pub name: String,
+    /// The scenario file.
+    pub file: PathBuf,
     pub verdict: Verdict,
     pub wall_s: f64,
 }
@@ -87,7 +90,7 @@ pub fn discover(paths: &[PathBuf]) -> Result<Vec<TestCase>, Vec<String>> {
                 problems.push(format!("{}: cannot read the folder: {e}", path.display()));
             }
             (files, false)
-        } else if path.exists() {
+        } else if path.exists() || path == Path::new("-") {
             (vec![path.clone()], true)
         } else {
             problems.push(format!("{}: no such file or folder", path.display()));
@@ -162,6 +165,7 @@ pub fn run_case(case: &TestCase, plugins: &PluginArgs) -> TestResult {
     };
     TestResult {
         name: case.name.clone(),
+        file: case.file.clone(),
         verdict,
         wall_s: began.elapsed().as_secs_f64(),
     }
@@ -214,7 +218,16 @@ pub fn run(args: &TestArgs) -> Outcome {
         eprintln!("error: --jobs must be at least 1");
         return Outcome::BadInput;
     }
-    let results = match run_all(&cases, jobs, &args.plugins, &|r| println!("{}", r.line())) {
+    // With a document on stdout, the progress lines go to stderr.
+    let text = args.format == ReportFormat::Text;
+    let each = |r: &TestResult| {
+        if text {
+            println!("{}", r.line())
+        } else {
+            eprintln!("{}", r.line())
+        }
+    };
+    let results = match run_all(&cases, jobs, &args.plugins, &each) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
@@ -228,7 +241,21 @@ pub fn run(args: &TestArgs) -> Outcome {
     let errors = results
         .iter()
         .any(|r| matches!(r.verdict, Verdict::Error(_)));
-    println!("{passed} passed, {} failed", results.len() - passed);
+    let count = format!("{passed} passed, {} failed", results.len() - passed);
+    match args.format {
+        ReportFormat::Text => println!("{count}"),
+        ReportFormat::Json => {
+            eprintln!("{count}");
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&to_json(&results)).unwrap_or_default()
+            );
+        }
+        ReportFormat::Junit => {
+            eprintln!("{count}");
+            print!("{}", to_junit(&results));
+        }
+    }
     if errors {
         Outcome::BadInput
     } else if passed == results.len() {
@@ -236,4 +263,61 @@ pub fn run(args: &TestArgs) -> Outcome {
     } else {
         Outcome::TaskFailure
     }
+}
+
+fn verdict_name(v: &Verdict) -> &'static str {
+    match v {
+        Verdict::Pass => "pass",
+        Verdict::Fail(_) => "fail",
+        Verdict::Error(_) => "error",
+    }
+}
+
+/// `--format json`: `{"tests": [{"name", "file", "result": "pass"|"fail"|"error",
+/// "failures": [...], "wall_s"}], "passed", "failed"}`.
+pub fn to_json(results: &[TestResult]) -> serde_json::Value {
+    let tests: Vec<serde_json::Value> = results
+        .iter()
+        .map(|r| {
+            let failures: Vec<String> = match &r.verdict {
+                Verdict::Pass => Vec::new(),
+                Verdict::Fail(why) => why.clone(),
+                Verdict::Error(why) => vec![why.clone()],
+            };
+            serde_json::json!({
+                "name": r.name,
+                "file": r.file.display().to_string(),
+                "result": verdict_name(&r.verdict),
+                "failures": failures,
+                "wall_s": r.wall_s,
+            })
+        })
+        .collect();
+    let passed = results.iter().filter(|r| r.verdict == Verdict::Pass).count();
+    serde_json::json!({
+        "tests": tests,
+        "passed": passed,
+        "failed": results.len() - passed,
+    })
+}
+
+/// `--format junit`: one test case per scenario.
+pub fn to_junit(results: &[TestResult]) -> String {
+    let cases: Vec<Case> = results
+        .iter()
+        .map(|r| Case {
+            name: r.name.clone(),
+            classname: r.file.display().to_string(),
+            time_s: r.wall_s,
+            outcome: match &r.verdict {
+                Verdict::Pass => CaseOutcome::Passed,
+                Verdict::Fail(why) => CaseOutcome::Failed(why.join("; "), why.join("\n")),
+                Verdict::Error(why) => {
+                    CaseOutcome::Errored(why.lines().next().unwrap_or("").to_owned(), why.clone())
+                }
+            },
+            output: String::new(),
+        })
+        .collect();
+    junit::document("hoist test", &cases)
 }

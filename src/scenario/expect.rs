@@ -147,3 +147,51 @@ impl Expect {
         out
     }
 }
+
+/// The JSON Schema of `expect:` (for `hoist schema scenario`), from the same names the checks
+/// use: [`REPORT_ROOTS`] and [`NODE_STATUSES`].
+pub fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    let bound = serde_json::json!({
+        "description": "an exact value, or bounds {min, max} or {eq} on a number",
+        "anyOf": [
+            {"type": ["string", "number", "boolean", "null", "array"]},
+            {
+                "type": "object",
+                "properties": {
+                    "min": {"type": "number"},
+                    "max": {"type": "number"},
+                    "eq": {"type": "number"},
+                },
+                "additionalProperties": false,
+                "minProperties": 1,
+            },
+        ],
+    });
+    let statuses: Vec<String> = NODE_STATUSES
+        .iter()
+        .flat_map(|s| [s.to_string(), s.to_ascii_uppercase()])
+        .collect();
+    // `status` and `failure` are report roots too, but mean their own checks here.
+    let fields = format!("^({})(\\.|$)", REPORT_ROOTS.join("|"));
+    schemars::json_schema!({
+        "description": "What a scenario test asserts about the run (hoist test)",
+        "type": "object",
+        "properties": {
+            "status": {"enum": ["success", "failure"], "description": "the run's end"},
+            "flipped": {"type": "boolean", "description": "report plate.flipped"},
+            "failure": {
+                "description": "the failing node's path contains `node`, its reason contains `reason`",
+                "type": "object",
+                "properties": {"node": {"type": "string"}, "reason": {"type": "string"}},
+                "additionalProperties": false,
+            },
+            "nodes": {
+                "description": "last status of nodes, by path, name or ID",
+                "type": "object",
+                "additionalProperties": {"enum": statuses},
+            },
+        },
+        "patternProperties": { fields: bound },
+        "additionalProperties": false,
+    })
+}

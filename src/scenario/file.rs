@@ -4,6 +4,7 @@
 //! file's units until [`super::validate`] builds the simulator's world (the one place that
 //! needs SI); the planner settings reach the tree as written.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The physical range of every numeric key, `(low, high)` in the key's unit. Out of range is a
@@ -60,14 +61,21 @@ pub mod ranges {
     pub const HOLD_N: (f64, f64) = (0.0, 1000.0);
     /// `grasp_slip.grasp`, `motion_fail.motion`: counted from 1.
     pub const COUNT: (u32, u32) = (1, 1_000_000);
+    /// `camera.dropout` (below the high end), `motion_fail.at_fraction`,
+    /// `camera_outliers.fraction`.
+    pub const FRACTION: (f64, f64) = (0.0, 1.0);
 }
 
-/// The whole file (SPEC §7).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// A hoist scenario file (SPEC §7): the world, the planner settings, faults and what a scenario
+/// test expects. Units as the key names say: mm, deg, kg, N, s. Every key is optional but
+/// `plate`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
+    /// Shown in messages and reports.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    /// Free text.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     /// The tree a scenario test runs, relative to the scenario file.
@@ -80,6 +88,7 @@ pub struct ScenarioFile {
     pub table: Option<TableFile>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera: Option<CameraFile>,
+    /// Boxes the planners avoid (and the simulator collides with).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub obstacles: Vec<ObstacleFile>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -88,13 +97,16 @@ pub struct ScenarioFile {
     pub planner: PlannerFile,
     #[serde(default)]
     pub sim: SimFile,
+    /// Faults the simulator injects during the run.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub faults: Vec<FaultFile>,
     /// Interpreted by [`super::expect`] (a map of checks, see there).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(schema_with = "super::expect::json_schema")]
     pub expect: Option<serde_json::Value>,
     /// BehaviorTree.CPP substitution rules: a path to a JSON/YAML file, or the rules inline.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(schema_with = "substitutions_schema")]
     pub substitutions: Option<serde_json::Value>,
     /// Skill plugins (shared libraries), relative to the scenario file.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -102,10 +114,11 @@ pub struct ScenarioFile {
 }
 
 /// `com: center | quarter | [u_mm, v_mm]`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
 #[serde(untagged)]
 pub enum ComFile {
     Named(ComName),
+    /// [u_mm, v_mm] on the plate's side, from the pivot edge and from the pushed face (mm).
     At([f64; 2]),
 }
 
@@ -144,133 +157,233 @@ impl<'de> Deserialize<'de> for ComFile {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// The plate's centre of mass: its geometric centre, or a quarter of the way from the pivot
+/// edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ComName {
     Center,
     Quarter,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// The corner of the hooked edge the crane's hook is attached to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum HookFile {
     TopLeft,
     TopRight,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The plate: a box lying on the table, hooked at one corner of the edge nearer the robot.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PlateFile {
+    /// Pivot edge to hooked edge (mm).
+    #[schemars(range(min = ranges::PLATE_SIDE_MM.0, max = ranges::PLATE_SIDE_MM.1))]
     pub h_mm: f64,
+    /// Along the pivot edge, world x (mm).
+    #[schemars(range(min = ranges::PLATE_SIDE_MM.0, max = ranges::PLATE_SIDE_MM.1))]
     pub l_mm: f64,
+    /// Thickness (mm).
+    #[schemars(range(min = ranges::PLATE_THICKNESS_MM.0, max = ranges::PLATE_THICKNESS_MM.1))]
     pub w_mm: f64,
+    /// Mass (kg), above 0.
+    #[schemars(range(max = ranges::MASS_KG.1), extend("exclusiveMinimum" = ranges::MASS_KG.0))]
     pub mass_kg: f64,
     /// μ0, plate–table (default 0.6, the plywood board's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::FRICTION.0, max = ranges::FRICTION.1))]
     pub mu_table: Option<f64>,
     /// μ1, plate–fingertip (default 0.3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::FRICTION.0, max = ranges::FRICTION.1))]
     pub mu_finger: Option<f64>,
-    /// Default `center`.
+    /// Centre of mass: `center` (default), `quarter`, or [u_mm, v_mm] on the plate's side.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub com: Option<ComFile>,
+    /// The hooked corner (default `top_left`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hook: Option<HookFile>,
+    /// Where the plate lies on the table, [x, y] of its centre (mm; default: the hooked edge
+    /// as near under the pulley pin as the flip allows).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub center_mm: Option<[f64; 2]>,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The crane's pulley blocks and rope.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PulleyFile {
+    /// Rope falls between the blocks (default 4: the hook rises by the pulled length / 4).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::FALLS.0, max = ranges::FALLS.1))]
     pub falls: Option<u32>,
+    /// Upper block's pin, hook side, [x, y, z] in the world (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub pin_mm: Option<[f64; 3]>,
+    /// Guide sheave where the pulling rope comes down, [x, y, z] (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub guide_mm: Option<[f64; 3]>,
+    /// Efficiency of the blocks, above 0 (default 0.95).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(
+        range(max = ranges::EFFICIENCY.1),
+        extend("exclusiveMinimum" = ranges::EFFICIENCY.0)
+    )]
     pub efficiency: Option<f64>,
+    /// Friction coefficient of the rope on the guide sheave (default 0.1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::FRICTION.0, max = ranges::FRICTION.1))]
     pub guide_friction: Option<f64>,
+    /// Rope diameter (mm; default 10).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::ROPE_DIAMETER_MM.0, max = ranges::ROPE_DIAMETER_MM.1))]
     pub rope_diameter_mm: Option<f64>,
+    /// Length of each bridle leg from the hook to the hooked edge's ends (mm; more than half
+    /// of `plate.l_mm`; default `plate.l_mm`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::ROPE_MM.0, max = ranges::ROPE_MM.1))]
     pub bridle_mm: Option<f64>,
+    /// Rope slack at the start (mm; default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::ROPE_MM.0, max = ranges::ROPE_MM.1))]
     pub slack_mm: Option<f64>,
+    /// Free rope below the guide sheave, above 0 (mm; default: down to the table and 2000 mm
+    /// coiled on it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(max = ranges::ROPE_MM.1), extend("exclusiveMinimum" = ranges::ROPE_MM.0))]
     pub hanging_mm: Option<f64>,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The table (default: the layout's, SPEC §3).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TableFile {
+    /// Height of the top, world z (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1))]
     pub top_mm: Option<f64>,
+    /// [min, max] of the top along world x (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub x_mm: Option<[f64; 2]>,
+    /// [min, max] of the top along world y (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub y_mm: Option<[f64; 2]>,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The simulated depth camera.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CameraFile {
+    /// Depth noise, standard deviation (mm; default 2).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::NOISE_MM.0, max = ranges::NOISE_MM.1))]
     pub noise_mm: Option<f64>,
+    /// Fraction of pixels lost, from 0 to below 1 (default 0.01).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(
+        range(min = ranges::FRACTION.0),
+        extend("exclusiveMaximum" = ranges::FRACTION.1)
+    )]
     pub dropout: Option<f64>,
+    /// The camera's position in the world (mm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub position_mm: Option<[f64; 3]>,
+    /// The point it looks at (mm), not its position.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub look_at_mm: Option<[f64; 3]>,
+    /// Vertical field of view (deg).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::FOV_DEG.0, max = ranges::FOV_DEG.1))]
     pub fov_deg: Option<f64>,
+    /// Image width (pixels).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::PIXELS.0, max = ranges::PIXELS.1))]
     pub width_px: Option<u32>,
+    /// Image height (pixels).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = ranges::PIXELS.0, max = ranges::PIXELS.1))]
     pub height_px: Option<u32>,
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// A box obstacle, axis-aligned.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleFile {
+    /// Centre in the world, [x, y, z] (mm).
+    #[schemars(inner(range(min = ranges::WORLD_MM.0, max = ranges::WORLD_MM.1)))]
     pub center_mm: [f64; 3],
+    /// Size along x, y, z, each above 0 (mm).
+    #[schemars(schema_with = "obstacle_size_schema")]
     pub size_mm: [f64; 3],
 }
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// The arms' joint angles at the start (default: the layout's home).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ArmsFile {
+    /// Left arm, joints 1–6 (deg), within the UR3e's limits.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(schema_with = "joint_angles_schema")]
     pub left_q_deg: Option<[f64; 6]>,
+    /// Right arm, joints 1–6 (deg), within the UR3e's limits.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(schema_with = "joint_angles_schema")]
     pub right_q_deg: Option<[f64; 6]>,
 }
 
 /// `planner:`, in the file's units; every key has its default here, and the tree reads them
 /// as written (`{@threshold_deg}`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerFile {
-    /// ω = [ω_length, ω_load, ω_grasps] of Q = ωᵀf (paper eq. J).
+    /// ω = [ω_length, ω_load, ω_grasps] of Q = ωᵀf (paper eq. J); each at least 0, not all 0.
+    #[schemars(
+        inner(range(min = ranges::WEIGHT.0, max = ranges::WEIGHT.1)),
+        extend("not" = {"items": {"const": 0}})
+    )]
     pub weights: [f64; 3],
-    /// Lift until this tilt (deg).
+    /// Lift until this tilt (deg), strictly between.
+    #[schemars(extend(
+        "exclusiveMinimum" = ranges::THRESHOLD_DEG.0,
+        "exclusiveMaximum" = ranges::THRESHOLD_DEG.1
+    ))]
     pub threshold_deg: f64,
     /// Goal samples per arm.
+    #[schemars(range(min = ranges::GOAL_SAMPLES.0, max = ranges::GOAL_SAMPLES.1))]
     pub goal_samples: u32,
-    /// Largest pushing-point speed (mm/s).
+    /// Largest pushing-point speed (mm/s), above 0.
+    #[schemars(
+        range(max = ranges::V_MAX_MM_S.1),
+        extend("exclusiveMinimum" = ranges::V_MAX_MM_S.0)
+    )]
     pub v_max_mm_s: f64,
-    /// Largest turn of the pushing direction between steps (deg).
+    /// Largest turn of the pushing direction between steps (deg), above 0.
+    #[schemars(range(max = ranges::GAMMA_DEG.1), extend("exclusiveMinimum" = ranges::GAMMA_DEG.0))]
     pub gamma_deg: f64,
+    /// Largest finger force of the tumbling push (N), above 0.
+    #[schemars(range(max = ranges::FORCE_N.1), extend("exclusiveMinimum" = ranges::FORCE_N.0))]
     pub push_force_max_n: f64,
+    /// Hand force above which an action aborts (N), above 0.
+    #[schemars(range(max = ranges::FORCE_N.1), extend("exclusiveMinimum" = ranges::FORCE_N.0))]
     pub hand_force_max_n: f64,
     /// Seed of every randomised part of the run (the simulator's too).
     pub seed: u64,
     /// Tilt step of the tumbling trajectory (deg).
+    #[schemars(range(min = ranges::TILT_STEP_DEG.0, max = ranges::TILT_STEP_DEG.1))]
     pub tilt_step_deg: f64,
-    /// k1, k2, k3 of the tumbling objective.
+    /// k1, k2, k3 of the tumbling objective; each at least 0, not all 0.
+    #[schemars(
+        inner(range(min = ranges::WEIGHT.0, max = ranges::WEIGHT.1)),
+        extend("not" = {"items": {"const": 0}})
+    )]
     pub tumble_weights: [f64; 3],
 }
 
@@ -292,12 +405,17 @@ impl Default for PlannerFile {
 }
 
 /// `sim:`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct SimFile {
-    /// Physics steps per simulated second.
+    /// Physics steps per simulated second (Hz).
+    #[schemars(range(min = ranges::RATE_HZ.0, max = ranges::RATE_HZ.1))]
     pub rate_hz: f64,
-    /// Virtual time after which a simulated run is stopped as a failure (s).
+    /// Virtual time after which a simulated run is stopped as a failure (s), above 0.
+    #[schemars(
+        range(max = ranges::TIME_LIMIT_S.1),
+        extend("exclusiveMinimum" = ranges::TIME_LIMIT_S.0)
+    )]
     pub time_limit_s: f64,
 }
 
@@ -310,54 +428,77 @@ impl Default for SimFile {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+/// An arm of the dual-arm robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum ArmFile {
     Left,
     Right,
 }
 
-/// One fault, externally tagged: `- grasp_slip: {arm: right, after_s: 2}`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// One fault, externally tagged: `- grasp_slip: {arm: right, after_s: 2}`. Times are
+/// simulated seconds from the start of the run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum FaultFile {
+    /// `after_s` (s) after the arm's `grasp`-th closing on the rope (from 1), its grip holds only
+    /// `hold_n` (N); above that the rope slides through the fingers (0: it slides out).
     GraspSlip {
         arm: ArmFile,
         #[serde(default = "one")]
+        #[schemars(range(min = ranges::COUNT.0, max = ranges::COUNT.1))]
         grasp: u32,
         #[serde(default)]
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         after_s: f64,
         #[serde(default)]
+        #[schemars(range(min = ranges::HOLD_N.0, max = ranges::HOLD_N.1))]
         hold_n: f64,
     },
+    /// At `at_s` (s) the rope jumps out of `arm`'s gripper (out of both when no arm is given).
     RopeLost {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         arm: Option<ArmFile>,
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         at_s: f64,
     },
+    /// The arm's `motion`-th trajectory (from 1) fails at `at_fraction` of its duration.
     MotionFail {
         arm: ArmFile,
         #[serde(default = "one")]
+        #[schemars(range(min = ranges::COUNT.0, max = ranges::COUNT.1))]
         motion: u32,
         #[serde(default = "half")]
+        #[schemars(range(min = ranges::FRACTION.0, max = ranges::FRACTION.1))]
         at_fraction: f64,
     },
+    /// Between `from_s` and `until_s` (s), a `fraction` of the camera's points lie at random
+    /// depths along their rays.
     CameraOutliers {
+        #[schemars(range(min = ranges::FRACTION.0, max = ranges::FRACTION.1))]
         fraction: f64,
         #[serde(default)]
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         from_s: f64,
         #[serde(default = "forever")]
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         until_s: f64,
     },
+    /// Between `from_s` and `until_s` (s), the camera's depth noise is `noise_mm` (mm).
     CameraNoise {
+        #[schemars(range(min = ranges::NOISE_MM.0, max = ranges::NOISE_MM.1))]
         noise_mm: f64,
         #[serde(default)]
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         from_s: f64,
         #[serde(default = "forever")]
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         until_s: f64,
     },
+    /// At `at_s` (s) the arm enters a protective stop: its motion stops and it reports the fault.
     ProtectiveStop {
         arm: ArmFile,
+        #[schemars(range(min = ranges::FAULT_S.0, max = ranges::FAULT_S.1))]
         at_s: f64,
     },
 }
@@ -372,4 +513,52 @@ fn half() -> f64 {
 
 fn forever() -> f64 {
     1.0e9
+}
+
+/// Six joint angles (deg), each within the simulated UR3e's limit of that joint.
+fn joint_angles_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    let joints: Vec<serde_json::Value> = hoist_sim::arm::Q_LIMIT
+        .iter()
+        .map(|l| {
+            let deg = l.to_degrees();
+            serde_json::json!({"type": "number", "minimum": -deg, "maximum": deg})
+        })
+        .collect();
+    schemars::json_schema!({
+        "type": "array",
+        "prefixItems": joints,
+        "items": false,
+        "minItems": 6,
+        "maxItems": 6,
+    })
+}
+
+/// Three sizes (mm), each above the low end of [`ranges::OBSTACLE_MM`] and at most its high end.
+fn obstacle_size_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    let (lo, hi) = ranges::OBSTACLE_MM;
+    schemars::json_schema!({
+        "type": "array",
+        "items": {"type": "number", "exclusiveMinimum": lo, "maximum": hi},
+        "minItems": 3,
+        "maxItems": 3,
+    })
+}
+
+/// A path to a rules file (JSON or YAML, relative to the scenario), or the rules inline.
+fn substitutions_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    schemars::json_schema!({
+        "description": "BehaviorTree.CPP substitution rules: a path to a JSON/YAML file \
+                        (relative to the scenario file), or the rules inline",
+        "anyOf": [
+            {"type": "string"},
+            {
+                "type": "object",
+                "properties": {
+                    "TestNodeConfigs": {"type": "object"},
+                    "SubstitutionRules": {"type": "object"},
+                },
+                "additionalProperties": false,
+            },
+        ],
+    })
 }

@@ -190,10 +190,11 @@ pub fn build(
             cfg.camera.noise = mm(within(c, "camera.noise_mm", v, ranges::NOISE_MM, "mm"));
         }
         if let Some(v) = cam.dropout {
-            if !(0.0..1.0).contains(&v) {
+            let (lo, hi) = ranges::FRACTION;
+            if !(lo..hi).contains(&v) {
                 c.fail(
                     "camera.dropout",
-                    format!("must be from 0 to below 1, got {v}"),
+                    format!("must be from {lo} to below {hi}, got {v}"),
                 );
             }
             cfg.camera.dropout = v;
@@ -350,7 +351,7 @@ pub fn build(
                     c,
                     &key("motion_fail.at_fraction"),
                     at_fraction,
-                    (0.0, 1.0),
+                    ranges::FRACTION,
                     "",
                 ),
             },
@@ -369,7 +370,7 @@ pub fn build(
                         c,
                         &key("camera_outliers.fraction"),
                         fraction,
-                        (0.0, 1.0),
+                        ranges::FRACTION,
                         "",
                     ),
                     from_s,

@@ -31,6 +31,7 @@ use std::time::Duration;
 
 use hoist_config::{Checks, Document, Problems};
 use nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use hoist_robot::{ArmId, Joints};
@@ -69,11 +70,14 @@ pub mod ranges {
 }
 
 /// A pose in a file: position (mm) and roll-pitch-yaw (deg, about fixed x, y, z).
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PoseDoc {
+    /// Position (mm).
     pub xyz_mm: [f64; 3],
+    /// Roll, pitch, yaw about fixed x, y, z (deg; default 0).
     #[serde(default)]
+    #[schemars(inner(range(min = ranges::ANGLE_DEG.0, max = ranges::ANGLE_DEG.1)))]
     pub rpy_deg: [f64; 3],
 }
 
@@ -88,9 +92,11 @@ impl PoseDoc {
     }
 }
 
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// The arm's Robotiq 2F-85.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GripperDoc {
+    /// Position counts at the full opening and closed (default: the 2F-85's usual 3 and 230).
     #[serde(default)]
     pub calibration: Option<Calibration>,
     /// Run the activation sequence at connect if the gripper is not active (default true).
@@ -98,9 +104,11 @@ pub struct GripperDoc {
     pub activate: Option<bool>,
 }
 
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// One arm's controller and how far hoist may drive it.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ArmDoc {
+    /// The controller's IP address.
     pub host: String,
     /// Added to every standard port (default 0).
     #[serde(default)]
@@ -108,32 +116,52 @@ pub struct ArmDoc {
     /// Explicit ports (all five), instead of standard + offset.
     #[serde(default)]
     pub ports: Option<Ports>,
+    /// World ← arm base.
+    #[schemars(schema_with = "world_pose_schema")]
     pub base: PoseDoc,
+    /// Flange ← TCP (default: the fingertip centre of the 2F-85).
     #[serde(default)]
+    #[schemars(schema_with = "tcp_pose_schema")]
     pub tcp: Option<PoseDoc>,
+    /// Joint angles checked before the first motion (deg).
     #[serde(default)]
+    #[schemars(inner(range(min = ranges::JOINT_DEG.0, max = ranges::JOINT_DEG.1)))]
     pub expected_q_deg: Option<[f64; 6]>,
-    /// Default 5°.
+    /// How far the arm may be from `expected_q_deg`, per joint (deg; default 5), above 0.
     #[serde(default)]
+    #[schemars(
+        range(max = ranges::Q_TOLERANCE_DEG.1),
+        extend("exclusiveMinimum" = ranges::Q_TOLERANCE_DEG.0)
+    )]
     pub q_tolerance_deg: Option<f64>,
-    /// Default: the UR3e's own limits.
+    /// Client-side joint speed limit (deg/s; default: the UR3e's own limits), above 0.
     #[serde(default)]
+    #[schemars(
+        range(max = ranges::JOINT_SPEED_DEG_S.1),
+        extend("exclusiveMinimum" = ranges::JOINT_SPEED_DEG_S.0)
+    )]
     pub joint_speed_limit_deg_s: Option<f64>,
-    /// Default 30 N.
+    /// TCP force above which a motion stops (N; default 30), above 0.
     #[serde(default)]
+    #[schemars(
+        range(max = ranges::TCP_FORCE_N.1),
+        extend("exclusiveMinimum" = ranges::TCP_FORCE_N.0)
+    )]
     pub tcp_force_limit_n: Option<f64>,
     #[serde(default)]
     pub gripper: Option<GripperDoc>,
 }
 
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// The two arms' controllers.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ArmsDoc {
     pub left: ArmDoc,
     pub right: ArmDoc,
 }
 
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// Where the point clouds come from.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields, rename_all = "lowercase")]
 pub enum CloudSourceDoc {
     /// A directory of `.ply`/`.pcd` frames, read in name order.
@@ -142,43 +170,53 @@ pub enum CloudSourceDoc {
     Tcp(String),
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+/// The unit of the points in the frames.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Unit {
     M,
     Mm,
 }
 
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// The scene camera of the real cell.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CameraDoc {
     pub source: CloudSourceDoc,
     /// Default m.
     #[serde(default)]
     pub unit: Option<Unit>,
-    /// World ← camera, row-major 4×4, translation column in mm.
+    /// World ← camera, row-major 4×4 rigid transform, translation column in mm.
     pub world_from_camera_mm: [[f64; 4]; 4],
 }
 
-#[derive(Clone, Debug, Default, Deserialize, Serialize)]
+/// Reconnecting after a dropped connection.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ReconnectDoc {
     /// Default 5.
+    #[schemars(range(min = ranges::ATTEMPTS.0, max = ranges::ATTEMPTS.1))]
     pub attempts: Option<u32>,
     /// Default 100 ms.
+    #[schemars(range(min = ranges::WAIT_MS.0, max = ranges::WAIT_MS.1))]
     pub initial_backoff_ms: Option<u64>,
-    /// Default 2000 ms.
+    /// Default 2000 ms; not below `initial_backoff_ms`.
+    #[schemars(range(min = ranges::WAIT_MS.0, max = ranges::WAIT_MS.1))]
     pub max_backoff_ms: Option<u64>,
 }
 
-#[derive(Clone, Debug, Default, Deserialize, Serialize)]
+/// Timing of the connection to the controllers.
+#[derive(Clone, Debug, Default, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SettingsDoc {
-    /// Default 100 ms.
+    /// The control program stops the arm after this long without the host (ms; default 100).
+    #[schemars(range(min = ranges::WATCHDOG_MS.0, max = ranges::WATCHDOG_MS.1))]
     pub watchdog_ms: Option<f64>,
-    /// Default 20 ms.
+    /// No RTDE package for this long: the connection is lost (ms; default 20).
+    #[schemars(range(min = ranges::WATCHDOG_MS.0, max = ranges::WATCHDOG_MS.1))]
     pub stream_timeout_ms: Option<f64>,
     /// Default 2000 ms.
+    #[schemars(range(min = ranges::WAIT_MS.0, max = ranges::WAIT_MS.1))]
     pub connect_timeout_ms: Option<u64>,
     /// Power on and release the brakes through the dashboard if the arm is off (default
     /// false: an operator does it at the teach pendant).
@@ -186,8 +224,9 @@ pub struct SettingsDoc {
     pub reconnect: Option<ReconnectDoc>,
 }
 
-/// The file as written.
-#[derive(Clone, Debug, Deserialize, Serialize)]
+/// A hoist robot file (`hoist run --backend ur3e --robot FILE`): where the two UR3e
+/// controllers are and how far hoist may drive them. Units as the key names say: mm, deg, ms, N.
+#[derive(Clone, Debug, Deserialize, Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RobotFileDoc {
     pub arms: ArmsDoc,
@@ -316,6 +355,33 @@ impl RobotFile {
             _ => Err(Ur3eError::RobotFile(doc.sorted(problems))),
         }
     }
+}
+
+/// A pose whose position lies within `xyz` (mm) of its frame's origin, per axis.
+fn pose_schema(xyz: (f64, f64, &str)) -> schemars::Schema {
+    let a = ranges::ANGLE_DEG;
+    let axis = |lo: f64, hi: f64| serde_json::json!({"type": "number", "minimum": lo, "maximum": hi});
+    let triple = |lo: f64, hi: f64| {
+        serde_json::json!({"type": "array", "items": axis(lo, hi), "minItems": 3, "maxItems": 3})
+    };
+    schemars::json_schema!({
+        "description": "position (mm) and roll-pitch-yaw about fixed x, y, z (deg)",
+        "type": "object",
+        "properties": {
+            "xyz_mm": triple(xyz.0, xyz.1),
+            "rpy_deg": triple(a.0, a.1),
+        },
+        "required": ["xyz_mm"],
+        "additionalProperties": false,
+    })
+}
+
+fn world_pose_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    pose_schema(ranges::WORLD_MM)
+}
+
+fn tcp_pose_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    pose_schema(ranges::TCP_MM)
 }
 
 fn range(c: &mut Checks, key: &str, v: f64, (lo, hi, unit): (f64, f64, &str)) -> f64 {

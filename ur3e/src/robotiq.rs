@@ -27,12 +27,14 @@ pub const FORCE_RANGE_N: (f64, f64) = (20.0, 235.0);
 /// Position counts ↔ opening. After activation a 2F-85 reads about 3 counts fully open and
 /// about 230 with the fingertips touching (Robotiq knowledge base, "encoder values of the
 /// adaptive gripper"), not 0 and 255: the linear map between these two is the calibration.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Calibration {
-    /// Counts reading at the full 85 mm opening.
+    /// Counts reading at the full 85 mm opening (below `closed_counts`).
+    #[schemars(range(min = crate::robot_file::ranges::GRIPPER_COUNTS.0, max = crate::robot_file::ranges::GRIPPER_COUNTS.1))]
     pub open_counts: f64,
     /// Counts reading with the fingertips closed (0 mm).
+    #[schemars(range(min = crate::robot_file::ranges::GRIPPER_COUNTS.0, max = crate::robot_file::ranges::GRIPPER_COUNTS.1))]
     pub closed_counts: f64,
 }
 

@@ -131,6 +131,9 @@ pub struct Include {
     pub pos: Pos,
 }
 
+/// What messages call a tree read from standard input (the path `-`).
+pub const STDIN_NAME: &str = "<stdin>";
+
 /// A parsed tree file.
 #[derive(Clone, Debug)]
 pub struct Document {
@@ -166,17 +169,34 @@ impl Document {
     }
 
     /// Read and parse a file (format from its extension).
+    ///
+    /// The path `-` reads standard input: named `<stdin>` in messages, XML if its first
+    /// non-blank character is `<` and YAML otherwise, its includes relative to the current
+    /// directory.
     pub fn read(path: &Path) -> Result<Document, Diagnostic> {
-        let text = std::fs::read_to_string(path).map_err(|e| Diagnostic {
+        let unreadable = |file: &Path, e: std::io::Error| Diagnostic {
             location: Location {
-                file: path.to_path_buf(),
+                file: file.to_path_buf(),
                 pos: Pos::new(1, 1),
             },
             node_path: None,
             problem: Problem::Unreadable {
                 reason: e.to_string(),
             },
-        })?;
+        };
+        if path == Path::new("-") {
+            let name = Path::new(STDIN_NAME);
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+                .map_err(|e| unreadable(name, e))?;
+            let format = if text.trim_start().starts_with('<') {
+                Format::Xml
+            } else {
+                Format::Yaml
+            };
+            return Document::parse(&text, name, format);
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| unreadable(path, e))?;
         Document::parse(&text, path, Format::of_path(path))
     }
 

@@ -29,6 +29,9 @@ impl PortValue for ArmPort {
     fn parse(s: &str) -> Result<Self, String> {
         s.trim().parse::<ArmId>().map(ArmPort)
     }
+    fn allowed_values() -> &'static [&'static str] {
+        &["left", "right"]
+    }
 }
 
 /// Six joint angles in degrees, base to wrist 3: BT.CPP's vector literal `0;-90;90;-90;-90;0`
