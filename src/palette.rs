@@ -3,7 +3,8 @@
 //! the nodes' code. The engine's built-ins stay registered (BT.CPP knows them too); each
 //! palette node gets its kind, ports (direction, type, default) and the kind's child count,
 //! and a stand-in behaviour that fails if it is ever ticked — a palette tree is validated,
-//! never run.
+//! never run. A palette's input without a default is optional here (a palette cannot say
+//! otherwise, and BT.CPP checks inputs only when a node reads them).
 
 use std::path::Path;
 
@@ -97,9 +98,12 @@ pub fn registry(path: &Path) -> Result<Registry, PaletteError> {
                 problems.push(format!("{at}: {}: unknown port element <{}>", m.id, p.direction));
                 continue;
             };
-            if let Some(d) = &p.default {
-                def = def.default(leak(d));
-            }
+            // A palette cannot say whether an input without a default is optional, and
+            // BT.CPP does not require one at load time: neither does a palette check.
+            def = match &p.default {
+                Some(d) => def.default(leak(d)),
+                None => def.optional(),
+            };
             if !p.description.is_empty() {
                 def = def.doc(leak(&p.description));
             }

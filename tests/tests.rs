@@ -1,6 +1,7 @@
 //! Integration tests of the root package, compiled into one binary (one module per area).
 
 mod bt_differential;
+mod cli_conventions;
 mod docs;
 mod engine_cli;
 mod experiment;

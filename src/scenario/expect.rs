@@ -171,8 +171,8 @@ pub fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
         .iter()
         .flat_map(|s| [s.to_string(), s.to_ascii_uppercase()])
         .collect();
-    // `status` and `failure` are report roots too, but mean their own checks here.
-    let fields = format!("^({})(\\.|$)", REPORT_ROOTS.join("|"));
+    // A report field is a dotted path (`status` and `failure` alone are the checks above).
+    let fields = format!("^({})\\.", REPORT_ROOTS.join("|"));
     schemars::json_schema!({
         "description": "What a scenario test asserts about the run (hoist test)",
         "type": "object",
