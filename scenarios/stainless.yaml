@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schemas/scenario.schema.json
 # Stainless box — the paper's Table I (Hayakawa et al.), centre of mass at the geometric centre.
 # Threshold angle from the authors' code. Units: mm, deg, kg, N, s.
 name: stainless

@@ -106,9 +106,14 @@ impl Check<'_> {
                 }
                 if let Some(key) = root_pointer(&a.value) {
                     let fix = if in_root {
-                        format!("write {}=\"{{{key}}}\" (this is the root tree: its keys are the root's)", a.name)
+                        format!(
+                            "write {}=\"{{{key}}}\" (this is the root tree: its keys are the root's)",
+                            a.name
+                        )
                     } else {
-                        format!("remap \"{key}\" from the root tree down with {{{key}}}, or read {{@{key}}} inside the subtree")
+                        format!(
+                            "remap \"{key}\" from the root tree down with {{{key}}}, or read {{@{key}}} inside the subtree"
+                        )
                     };
                     self.warn(
                         a.value_pos,
@@ -129,13 +134,18 @@ impl Check<'_> {
 
 /// The portability warnings of every file of `files`, in file order.
 pub fn check(files: &TreeFiles) -> Vec<Warning> {
-    let main_tree = files.top().main_tree.as_ref().map(|(m, _)| m.as_str()).or_else(|| {
-        // One tree and no main_tree_to_execute: BT.CPP executes that one.
-        match files.top().trees.as_slice() {
-            [only] => Some(only.id.as_str()),
-            _ => None,
-        }
-    });
+    let main_tree = files
+        .top()
+        .main_tree
+        .as_ref()
+        .map(|(m, _)| m.as_str())
+        .or_else(|| {
+            // One tree and no main_tree_to_execute: BT.CPP executes that one.
+            match files.top().trees.as_slice() {
+                [only] => Some(only.id.as_str()),
+                _ => None,
+            }
+        });
     let mut out = Vec::new();
     for doc in &files.docs {
         let mut c = Check {

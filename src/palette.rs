@@ -95,7 +95,10 @@ pub fn registry(path: &Path) -> Result<Registry, PaletteError> {
         let mut ports = Vec::new();
         for p in &m.ports {
             let Some(mut def) = port(&p.direction, leak(&p.name), p.ty.as_deref()) else {
-                problems.push(format!("{at}: {}: unknown port element <{}>", m.id, p.direction));
+                problems.push(format!(
+                    "{at}: {}: unknown port element <{}>",
+                    m.id, p.direction
+                ));
                 continue;
             };
             // A palette cannot say whether an input without a default is optional, and

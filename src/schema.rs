@@ -14,7 +14,10 @@ use crate::scenario::ScenarioFile;
 
 /// Where a schema says it lives: `$id` is `{repository}/schemas/{name}.schema.json`.
 pub fn schema_id(name: &str) -> String {
-    format!("{}/schemas/{name}.schema.json", env!("CARGO_PKG_REPOSITORY"))
+    format!(
+        "{}/schemas/{name}.schema.json",
+        env!("CARGO_PKG_REPOSITORY")
+    )
 }
 
 fn derived<T: schemars::JsonSchema>(name: &str, title: &str) -> Value {
@@ -28,7 +31,10 @@ fn derived<T: schemars::JsonSchema>(name: &str, title: &str) -> Value {
         m.insert("$schema".into(), rest["$schema"].clone());
         m.insert("$id".into(), schema_id(name).into());
         m.insert("title".into(), title.into());
-        m.extend(rest.into_iter().filter(|(k, _)| k != "$schema" && k != "title"));
+        m.extend(
+            rest.into_iter()
+                .filter(|(k, _)| k != "$schema" && k != "title"),
+        );
     }
     v
 }

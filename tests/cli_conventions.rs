@@ -120,7 +120,10 @@ fn the_schemas_reject_what_the_loaders_reject_and_say_where() {
     assert!(e.iter().any(|m| m.contains("/plate/hook")), "{e:?}");
     let e = bad(&["plate", "mas_kg"], json!(3));
     assert!(e.iter().any(|m| m.contains("mas_kg")), "{e:?}");
-    let e = bad(&["faults"], json!([{"protective_stop": {"arm": "middle", "at_s": 1}}]));
+    let e = bad(
+        &["faults"],
+        json!([{"protective_stop": {"arm": "middle", "at_s": 1}}]),
+    );
     assert!(!e.is_empty(), "an arm that is not left or right");
     let e = bad(&["planner", "weights"], json!([0, 0, 0]));
     assert!(!e.is_empty(), "all-zero weights");
@@ -139,7 +142,10 @@ fn the_schemas_reject_what_the_loaders_reject_and_say_where() {
     let e = errors(&v, &doc);
     assert!(e.iter().any(|m| m.contains("lft")), "{e:?}");
     let doc = json!({"trees": {"T": {"Inverter": ["AlwaysSuccess", "AlwaysFailure"]}}});
-    assert!(!errors(&v, &doc).is_empty(), "a decorator with two children");
+    assert!(
+        !errors(&v, &doc).is_empty(),
+        "a decorator with two children"
+    );
 }
 
 /// Every numeric bound the scenario schema states for a plain number is the loader's: just
@@ -179,7 +185,13 @@ fn the_scenario_schemas_ranges_are_the_loaders() {
                 .map(|_| ())
                 .map_err(|e| e.to_string())
             };
-            let step = |b: f64| if integer { 1.0 } else { (b.abs() * 1e-6).max(1e-6) };
+            let step = |b: f64| {
+                if integer {
+                    1.0
+                } else {
+                    (b.abs() * 1e-6).max(1e-6)
+                }
+            };
             for (bound, inclusive, below) in [
                 ("minimum", true, true),
                 ("exclusiveMinimum", false, true),
@@ -234,7 +246,10 @@ fn nodes_json_has_child_counts_json_types_and_allowed_values() {
             .unwrap_or_else(|| panic!("{id}"))
             .clone()
     };
-    assert_eq!(node("Sequence")["child_count"], json!({"min": 1, "max": null}));
+    assert_eq!(
+        node("Sequence")["child_count"],
+        json!({"min": 1, "max": null})
+    );
     assert_eq!(node("Inverter")["child_count"], json!({"min": 1, "max": 1}));
     assert_eq!(node("Sleep")["child_count"], json!({"min": 0, "max": 0}));
     let port = |id: &str, name: &str| {
@@ -273,7 +288,11 @@ fn validate_btcpp_warns_with_positions_and_the_shipped_trees_pass_it() {
     let (code, out, err) = hoist(&args);
     assert_eq!(code, 0, "{err}");
     assert!(!err.contains("warning"), "{err}");
-    assert_eq!(out.lines().filter(|l| l.ends_with(": ok")).count(), trees.len(), "{out}");
+    assert_eq!(
+        out.lines().filter(|l| l.ends_with(": ok")).count(),
+        trees.len(),
+        "{out}"
+    );
 
     let dir = tempfile::tempdir().expect("tmp");
     let t = write(
@@ -297,13 +316,21 @@ fn validate_btcpp_warns_with_positions_and_the_shipped_trees_pass_it() {
     let (code, out, err) = hoist(&["validate", "--btcpp", &t]);
     assert_eq!(code, 0, "warnings alone exit 0: {err}");
     assert!(out.contains("ok, 3 BT.CPP warnings"), "{out}");
-    assert!(err.contains(&format!("{t}:1:1: warning (BT.CPP 4): no BTCPP_format")), "{err}");
     assert!(
-        err.contains(&format!("{t}:4:30: warning (BT.CPP 4): SubTree remapping out=\"{{@result}}\"")),
+        err.contains(&format!("{t}:1:1: warning (BT.CPP 4): no BTCPP_format")),
+        "{err}"
+    );
+    assert!(
+        err.contains(&format!(
+            "{t}:4:30: warning (BT.CPP 4): SubTree remapping out=\"{{@result}}\""
+        )),
         "{err}"
     );
     assert!(err.contains("literally named \"@result\""), "{err}");
-    assert!(err.contains("port \"out\" defaults to \"{@other}\""), "{err}");
+    assert!(
+        err.contains("port \"out\" defaults to \"{@other}\""),
+        "{err}"
+    );
     // Without --btcpp: no warnings.
     let (code, _, err) = hoist(&["validate", &t]);
     assert_eq!(code, 0);
@@ -321,7 +348,10 @@ fn validate_btcpp_warns_with_positions_and_the_shipped_trees_pass_it() {
         err.contains("unknown node ID \"SequenceStar\": that is BehaviorTree.CPP 3's name; BT.CPP 4 and hoist call it \"SequenceWithMemory\""),
         "{err}"
     );
-    assert!(err.contains("warning (BT.CPP 4): \"SequenceStar\" is BehaviorTree.CPP 3's name"), "{err}");
+    assert!(
+        err.contains("warning (BT.CPP 4): \"SequenceStar\" is BehaviorTree.CPP 3's name"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -331,7 +361,11 @@ fn validate_models_checks_a_tree_against_a_groot2_palette() {
     assert_eq!(code, 0);
     let full = write(dir.path(), "palette.xml", &palette);
     let (code, out, err) = hoist(&[
-        "validate", "--models", &full, "--no-builtin-skills", "trees/flip_plate.xml",
+        "validate",
+        "--models",
+        &full,
+        "--no-builtin-skills",
+        "trees/flip_plate.xml",
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("trees/flip_plate.xml: ok"), "{out}");
@@ -339,7 +373,10 @@ fn validate_models_checks_a_tree_against_a_groot2_palette() {
     // The same palette without Pull, and with Regrip's `arm` port gone.
     let doc = roxmltree::Document::parse(&palette).expect("XML");
     let mut cut = palette.clone();
-    for n in doc.descendants().filter(|n| n.attribute("ID") == Some("Pull")) {
+    for n in doc
+        .descendants()
+        .filter(|n| n.attribute("ID") == Some("Pull"))
+    {
         cut = cut.replace(&palette[n.range()], "");
     }
     let regrip = doc
@@ -358,7 +395,10 @@ fn validate_models_checks_a_tree_against_a_groot2_palette() {
         err.contains("trees/lift_plate.xml:") && err.contains("unknown node ID \"Pull\""),
         "{err}"
     );
-    assert!(err.contains("\"arm\""), "Regrip's arm is no port of the palette's: {err}");
+    assert!(
+        err.contains("\"arm\""),
+        "Regrip's arm is no port of the palette's: {err}"
+    );
 
     let empty = write(dir.path(), "empty.xml", r#"<root BTCPP_format="4"/>"#);
     let (code, _, err) = hoist(&["validate", "--models", &empty, "trees/hello.xml"]);
@@ -408,7 +448,12 @@ fn validate_formats_json_and_junit_parse() {
     assert_eq!(v["files"][1]["ok"], false);
     let problems = v["files"][1]["problems"].as_array().expect("problems");
     assert!(problems.len() >= 2, "{out}");
-    assert!(problems.iter().all(|p| p["line"].as_u64().is_some_and(|l| l > 0)), "{out}");
+    assert!(
+        problems
+            .iter()
+            .all(|p| p["line"].as_u64().is_some_and(|l| l > 0)),
+        "{out}"
+    );
     assert_eq!(v["problems"].as_u64(), Some(problems.len() as u64));
 
     let (code, out, _) = hoist(&["validate", "--format", "junit", "trees/hello.xml", bad]);
@@ -424,7 +469,10 @@ fn validate_formats_json_and_junit_parse() {
         .descendants()
         .find(|n| n.has_tag_name("failure"))
         .expect("failure");
-    assert!(failure.text().unwrap_or("").contains("several_errors.xml:"), "{out}");
+    assert!(
+        failure.text().unwrap_or("").contains("several_errors.xml:"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -464,9 +512,15 @@ fn test_formats_json_and_junit_parse() {
     assert_eq!(suite.attribute("tests"), Some("3"));
     assert_eq!(suite.attribute("failures"), Some("1"));
     assert_eq!(suite.attribute("errors"), Some("1"));
-    let cases: Vec<_> = doc.descendants().filter(|n| n.has_tag_name("testcase")).collect();
+    let cases: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("testcase"))
+        .collect();
     assert_eq!(cases[1].attribute("name"), Some("slip <&>"));
-    assert_eq!(cases[2].first_element_child().map(|e| e.tag_name().name()), Some("error"));
+    assert_eq!(
+        cases[2].first_element_child().map(|e| e.tag_name().name()),
+        Some("error")
+    );
 
     // The command itself: a test that cannot run is an <error>, the document alone on stdout.
     let dir = tempfile::tempdir().expect("tmp");
@@ -501,7 +555,10 @@ fn completions_and_the_man_page_are_generated() {
 
     let (code, page, err) = hoist(&["man"]);
     assert_eq!(code, 0, "{err}");
-    assert!(page.starts_with(".ie \\n(.g .ds Aq") || page.contains(".TH hoist"), "{page}");
+    assert!(
+        page.starts_with(".ie \\n(.g .ds Aq") || page.contains(".TH hoist"),
+        "{page}"
+    );
     for word in ["HOIST_PLUGIN_PATH", "HOIST_LOG", "validate", "completions"] {
         assert!(page.contains(word), "man page lacks {word}");
     }
@@ -553,14 +610,24 @@ fn a_dash_reads_the_tree_or_scenario_from_stdin() {
     let (code, _, err) = hoist_stdin(&["validate", "-"], &flip);
     assert_eq!(code, 0, "{err}");
 
-    let (code, _, err) = hoist_stdin(&["validate", "-"], "<root><BehaviorTree ID=\"T\">\n  <Sequense/>\n</BehaviorTree></root>");
+    let (code, _, err) = hoist_stdin(
+        &["validate", "-"],
+        "<root><BehaviorTree ID=\"T\">\n  <Sequense/>\n</BehaviorTree></root>",
+    );
     assert_eq!(code, 2);
-    assert!(err.contains("<stdin>:2:3: unknown node ID \"Sequense\""), "{err}");
+    assert!(
+        err.contains("<stdin>:2:3: unknown node ID \"Sequense\""),
+        "{err}"
+    );
 
-    let scenario = "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4}\nplanner: {goal_samples: 0}\n";
+    let scenario =
+        "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4}\nplanner: {goal_samples: 0}\n";
     let (code, _, err) = hoist_stdin(&["scenario", "show", "-"], scenario);
     assert_eq!(code, 2);
-    assert!(err.contains("<stdin>:2:") && err.contains("planner.goal_samples"), "{err}");
+    assert!(
+        err.contains("<stdin>:2:") && err.contains("planner.goal_samples"),
+        "{err}"
+    );
     let (code, out, err) = hoist_stdin(
         &["scenario", "show", "-"],
         "plate: {h_mm: 500, l_mm: 400, w_mm: 44, mass_kg: 6.4}\n",
@@ -578,14 +645,60 @@ fn nodes_table_and_help_texts() {
         assert!(head.contains(col), "{head}");
     }
     assert!(out.contains("SequenceWithMemory"));
-    assert!(out.contains("msec: unsigned int") || out.contains("msec: "), "{out}");
+    assert!(
+        out.contains("msec: unsigned int") || out.contains("msec: "),
+        "{out}"
+    );
     // Not a terminal: Groot2's XML stays the default in a pipe.
     let (_, out, _) = hoist(&["nodes"]);
     assert!(out.starts_with("<?xml"), "{out}");
 
     let (code, out, _) = hoist(&["--help"]);
     assert_eq!(code, 0);
-    assert!(out.contains("HOIST_LOG") && out.contains("HOIST_PLUGIN_PATH"), "{out}");
+    assert!(
+        out.contains("HOIST_LOG") && out.contains("HOIST_PLUGIN_PATH"),
+        "{out}"
+    );
     let (_, out, _) = hoist(&["run", "--help"]);
-    assert!(out.contains("--quiet") && out.contains("Print no live tree view"), "{out}");
+    assert!(
+        out.contains("--quiet") && out.contains("Print no live tree view"),
+        "{out}"
+    );
+}
+
+/// docs/schemas/ holds what `hoist schema` prints (the files the shipped YAML files name in
+/// their `yaml-language-server` line); `HOIST_BLESS=1` rewrites them.
+#[test]
+fn the_schemas_in_docs_are_current() {
+    for what in ["scenario", "robot", "tree"] {
+        let (code, out, err) = hoist(&["schema", what]);
+        assert_eq!(code, 0, "{err}");
+        let path = repo().join(format!("docs/schemas/{what}.schema.json"));
+        if std::env::var_os("HOIST_BLESS").is_some() {
+            std::fs::write(&path, &out).expect("write");
+        }
+        let shipped = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            shipped == out,
+            "{} is stale: HOIST_BLESS=1 cargo test --test tests cli_conventions",
+            path.display()
+        );
+    }
+    // Every shipped YAML file names its schema on its first line.
+    let mut files = Vec::new();
+    yaml_files(&repo().join("scenarios"), &mut files);
+    yaml_files(&repo().join("trees"), &mut files);
+    files.push(repo().join("ur3e/robot.example.yaml"));
+    for f in files {
+        let text = std::fs::read_to_string(&f).expect("read");
+        let first = text.lines().next().unwrap_or("");
+        let schema = first
+            .strip_prefix("# yaml-language-server: $schema=")
+            .unwrap_or_else(|| panic!("{}: first line {first:?}", f.display()));
+        assert!(
+            f.parent().expect("dir").join(schema).is_file(),
+            "{}: {schema} does not exist",
+            f.display()
+        );
+    }
 }

@@ -94,11 +94,13 @@ fn nodes_prints_groot_and_json_models() {
     let (code, schema, _) = hoist(&["nodes", "--format", "yaml-schema"]);
     assert_eq!(code, 0);
     let s: serde_json::Value = serde_json::from_str(&schema).expect("schema");
+    // One body per node, chosen by its ID.
     assert!(
-        s["$defs"]["node"]["oneOf"]
-            .as_array()
+        s["$defs"]["node"]["else"]["properties"]
+            .as_object()
             .is_some_and(|a| a.len() > 30)
     );
+    assert!(s["$defs"]["node.Sleep"]["required"] == serde_json::json!(["msec"]));
 }
 
 /// The model must be well-formed XML (a cheap check without an XML dependency here).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schemas/tree.schema.json
 # Flip a plate with the crane's pulley blocks — the YAML twin of flip_plate.xml (same model,
 # `hoist convert` turns one into the other): lift the plate to the threshold tilt (LiftPlate,
 # from lift_plate.xml), push it over with one arm while the other holds and loosens the rope

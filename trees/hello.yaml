@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schemas/tree.schema.json
 BTCPP_format: 4
 main_tree_to_execute: Hello
 trees:

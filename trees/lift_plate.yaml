@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schemas/tree.schema.json
 # The YAML twin of lift_plate.xml (the same tree: `hoist convert trees/lift_plate.xml --to yaml`;
 # tests/tree_files.rs and tests/lift.rs check that the two load and lift alike). See the XML file
 # for what the tree does and which settings it reads from the scenario.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/schemas/robot.schema.json
 # Example robot file: two fake controllers on loopback (start them with
 #   hoist ur3e fake-controller --port-offset 0
 #   hoist ur3e fake-controller --port-offset 100

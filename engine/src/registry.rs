@@ -291,7 +291,10 @@ pub const BTCPP3_NAMES: &[(&str, &str)] = &[
 
 /// The BehaviorTree.CPP 4 replacement of a version 3 node ID.
 pub fn btcpp4_name(id: &str) -> Option<&'static str> {
-    BTCPP3_NAMES.iter().find(|(v3, _)| *v3 == id).map(|(_, v4)| *v4)
+    BTCPP3_NAMES
+        .iter()
+        .find(|(v3, _)| *v3 == id)
+        .map(|(_, v4)| *v4)
 }
 
 /// The candidate closest to `word` by edit distance, if it is close enough to be a typo.

@@ -293,7 +293,10 @@ pub fn to_json(results: &[TestResult]) -> serde_json::Value {
             })
         })
         .collect();
-    let passed = results.iter().filter(|r| r.verdict == Verdict::Pass).count();
+    let passed = results
+        .iter()
+        .filter(|r| r.verdict == Verdict::Pass)
+        .count();
     serde_json::json!({
         "tests": tests,
         "passed": passed,

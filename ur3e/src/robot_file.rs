@@ -360,10 +360,9 @@ impl RobotFile {
 /// A pose whose position lies within `xyz` (mm) of its frame's origin, per axis.
 fn pose_schema(xyz: (f64, f64, &str)) -> schemars::Schema {
     let a = ranges::ANGLE_DEG;
-    let axis = |lo: f64, hi: f64| serde_json::json!({"type": "number", "minimum": lo, "maximum": hi});
-    let triple = |lo: f64, hi: f64| {
-        serde_json::json!({"type": "array", "items": axis(lo, hi), "minItems": 3, "maxItems": 3})
-    };
+    let axis =
+        |lo: f64, hi: f64| serde_json::json!({"type": "number", "minimum": lo, "maximum": hi});
+    let triple = |lo: f64, hi: f64| serde_json::json!({"type": "array", "items": axis(lo, hi), "minItems": 3, "maxItems": 3});
     schemars::json_schema!({
         "description": "position (mm) and roll-pitch-yaw about fixed x, y, z (deg)",
         "type": "object",

@@ -16,7 +16,9 @@ use crate::fake::{dashboard_server, gripper_server, rtde_server, script_server};
 use crate::rtde::{ControllerVersion, RobotMode, RuntimeState, SafetyMode};
 
 /// The standard ports of a UR controller and the Robotiq URCap.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
 #[serde(deny_unknown_fields)]
 pub struct Ports {
     pub rtde: u16,
