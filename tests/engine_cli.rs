@@ -62,6 +62,10 @@ fn convert_round_trips_between_xml_and_yaml() {
     assert_eq!(code, 0, "{err}");
     let shipped =
         std::fs::read_to_string(crate::support::repo().join("trees/hello.yaml")).expect("yaml");
+    // The shipped file's first line names its schema for editors (docs/editors.md).
+    let shipped = shipped
+        .strip_prefix("# yaml-language-server: $schema=../docs/schemas/tree.schema.json\n")
+        .expect("the schema line");
     assert_eq!(
         yaml, shipped,
         "trees/hello.yaml is the conversion of trees/hello.xml"
