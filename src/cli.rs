@@ -136,6 +136,10 @@ pub struct PluginArgs {
     /// (`--plugin target/release/libhoist_skills.so`).
     #[arg(long)]
     pub no_builtin_skills: bool,
+    /// Let a tree's `<include>`s read files under DIR too; repeatable. Without it an include
+    /// must lie inside the including tree's directory (symbolic links followed).
+    #[arg(long = "allow-path", value_name = "DIR")]
+    pub allow_paths: Vec<PathBuf>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -518,5 +522,10 @@ pub enum Ur3eCommand {
         /// Added to every standard port (30004, 30002, 30003, 29999, 63352).
         #[arg(long, default_value_t = 0)]
         port_offset: u16,
+        /// Start with an object this wide (mm, 0–85) between the gripper's fingers, as if it
+        /// held the rope (12): what a grasp that expects an object needs (`object MM` on the
+        /// side channel later).
+        #[arg(long, value_name = "MM")]
+        object_mm: Option<f64>,
     },
 }

@@ -58,6 +58,9 @@ fn unknown_node_hint(id: &str, s: &Option<String>) -> String {
 pub enum Problem {
     #[error("cannot read the file: {reason}")]
     Unreadable { reason: String },
+    /// A byte that is not part of a UTF-8 character, located at it.
+    #[error("not UTF-8 text: the byte here is not part of a UTF-8 character")]
+    NotUtf8,
     #[error("malformed XML: {reason}")]
     MalformedXml { reason: String },
     #[error("malformed YAML: {reason}")]

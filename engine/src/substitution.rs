@@ -186,20 +186,9 @@ impl SubstitutionRules {
         })
     }
 
-    /// Read rules from a JSON file.
+    /// Read rules from a JSON file (a regular file within [`crate::document::MAX_FILE_BYTES`]).
     pub fn load(path: &Path) -> Result<Self, Diagnostics> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Diagnostics(vec![Diagnostic {
-                location: Location {
-                    file: path.to_path_buf(),
-                    pos: Pos::new(1, 1),
-                },
-                node_path: None,
-                problem: Problem::Unreadable {
-                    reason: e.to_string(),
-                },
-            }])
-        })?;
+        let text = crate::document::read_text(path).map_err(|d| Diagnostics(vec![d]))?;
         Self::from_json(&text, path)
     }
 

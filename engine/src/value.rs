@@ -262,23 +262,39 @@ fn number_from_value(v: &Value, what: &str) -> Result<f64, String> {
     }
 }
 
-/// Parse a whole string as a double (no trailing characters; BT.CPP uses `std::stod`, which
-/// ignores them: we report them instead).
+/// Parse a whole string as a finite double, strictly: no surrounding spaces, no `+`, no
+/// trailing characters (BT.CPP uses `std::stod`, which ignores them: we report them instead),
+/// and not `nan` or `inf` (a port or script value is a quantity; NaN would pass every check).
 pub fn parse_f64(s: &str) -> Result<f64, String> {
-    s.trim()
-        .parse::<f64>()
-        .map_err(|_| format!("\"{s}\" is not a number"))
+    let plain = !s.starts_with(['+', ' ', '\t']) && !s.ends_with([' ', '\t', '\n', '\r']);
+    match s.parse::<f64>() {
+        Ok(v) if plain && v.is_finite() => Ok(v),
+        Ok(_) if plain => Err(format!("\"{s}\" is not a finite number")),
+        _ => Err(format!("\"{s}\" is not a number")),
+    }
 }
 
-/// Parse a whole string as an integer (decimal; `0x` hex as BT.CPP's scripts accept).
+/// Parse a whole string as an integer, strictly: decimal digits with an optional `-`, nothing
+/// around them (no `0x3`, `+3` or ` 3`; BT.CPP's ports read integers with `std::from_chars`,
+/// which refuses these too). A number too large for 64 bits says so.
 pub fn parse_i64(s: &str) -> Result<i64, String> {
-    let t = s.trim();
-    let parsed = if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
-        i64::from_str_radix(h, 16).ok()
-    } else {
-        t.parse::<i64>().ok()
-    };
-    parsed.ok_or_else(|| format!("\"{s}\" is not an integer"))
+    let digits = s.strip_prefix('-').unwrap_or(s);
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(format!("\"{s}\" is not an integer (decimal digits only)"));
+    }
+    s.parse::<i64>().map_err(|_| {
+        format!(
+            "{s} is out of range: the engine's integers are from {} to {}",
+            i64::MIN,
+            i64::MAX
+        )
+    })
+}
+
+/// `i` does not fit a port whose type holds `min..=max`: say which values do (an unsigned port
+/// takes what the engine's 64-bit signed integers hold).
+fn out_of_range(i: i64, min: i128, max: i128) -> String {
+    format!("{i} is out of range: from {min} to {}", max.min(i128::from(i64::MAX)))
 }
 
 macro_rules! int_port_value {
@@ -300,14 +316,14 @@ macro_rules! int_port_value {
                     }
                     other => return Err(format!("holds a {}, not a number", other.type_name())),
                 };
-                <$t>::try_from(i).map_err(|_| format!("value {i} is out of range for {}", $name))
+                <$t>::try_from(i).map_err(|_| out_of_range(i, <$t>::MIN as i128, <$t>::MAX as i128))
             }
             fn into_value(self) -> Value {
                 Value::Int(self as i64)
             }
             fn parse(s: &str) -> Result<Self, String> {
                 let i = parse_i64(s)?;
-                <$t>::try_from(i).map_err(|_| format!("value {i} is out of range for {}", $name))
+                <$t>::try_from(i).map_err(|_| out_of_range(i, <$t>::MIN as i128, <$t>::MAX as i128))
             }
         }
     };

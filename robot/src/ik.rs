@@ -183,6 +183,13 @@ pub fn solve_rp(dh: &DhParams, r: &Matrix3<f64>, p: &Vector3<f64>) -> IkSolution
 /// skipping the work for the others: the shared-grasp computation needs one branch per grasp.
 pub fn solve_branches(dh: &DhParams, r: &Matrix3<f64>, p: &Vector3<f64>, mask: u8) -> IkSolutions {
     let mut out = IkSolutions::default();
+    // No flange pose lies farther from the base than the links laid end to end; past that (a
+    // non-finite or absurd position among them, where the squares below would overflow and
+    // every joint come out NaN) there is no solution.
+    let reach = dh.d1.abs() + dh.a2.abs() + dh.a3.abs() + dh.d4.abs() + dh.d5.abs() + dh.d6.abs();
+    if !(p.norm() <= reach) || !r.iter().all(|x| x.is_finite()) {
+        return out;
+    }
     let (r11, r12, r13) = (r[(0, 0)], r[(0, 1)], r[(0, 2)]);
     let (r21, r22, r23) = (r[(1, 0)], r[(1, 1)], r[(1, 2)]);
     let (r31, r33) = (r[(2, 0)], r[(2, 2)]);
@@ -359,6 +366,17 @@ mod tests {
     fn out_of_reach_has_no_solution() {
         let pose = Isometry3::translation(0.8, 0.0, 0.2);
         assert!(solve(&pose).is_empty());
+    }
+
+    #[test]
+    fn absurd_or_non_finite_positions_have_no_solution() {
+        // Issue 16: a translation of 1e155 overflowed the squares and gave 8 solutions of NaN.
+        for x in [1e155, 1e300, f64::MAX, f64::INFINITY, f64::NAN] {
+            let sols = solve_rp(&DH, &Matrix3::identity(), &Vector3::new(x, 0.0, 0.0));
+            assert!(sols.is_empty(), "x = {x}: {:?}", sols.iter().collect::<Vec<_>>());
+        }
+        let r = Matrix3::from_element(f64::NAN);
+        assert!(solve_rp(&DH, &r, &Vector3::new(0.2, 0.1, 0.2)).is_empty());
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! test as it finishes — `PASS name (12.3 s)`, `FAIL name: reason; reason`, or `ERROR name:
 //! problem` for a test that could not run (its tree does not load) — then `N passed, M failed`.
 //! Exit 0 if all passed, 1 if any failed, 2 on bad input (a scenario that does not load, a
-//! missing path, a test whose tree does not load).
+//! missing path, no test at all, a test whose tree does not load).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -122,6 +122,14 @@ pub fn discover(paths: &[PathBuf]) -> Result<Vec<TestCase>, Vec<String>> {
                 }),
             }
         }
+    }
+    if problems.is_empty() && cases.is_empty() {
+        // "0 passed, 0 failed" with exit 0 would pass a CI job that tests nothing.
+        let shown: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+        problems.push(format!(
+            "{}: no tests (a test is a scenario file with an expect: section)",
+            shown.join(", ")
+        ));
     }
     if problems.is_empty() {
         Ok(cases)

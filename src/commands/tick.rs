@@ -8,7 +8,7 @@
 //! wall clock too, `--serve-s` keeps serving after the last one); `--btlog` writes its
 //! transitions as a `.btlog` file.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -33,13 +33,23 @@ pub struct TickRun {
     pub errors: Vec<(usize, Failure)>,
 }
 
-/// Build a tree on a virtual clock.
+/// Build a tree on a virtual clock (its includes inside its directory).
 pub fn build(
     registry: &Registry,
     path: &Path,
     rules: Option<SubstitutionRules>,
 ) -> Result<Tree, Diagnostics> {
-    let files = TreeFiles::load(path)?;
+    build_allowing(registry, path, rules, &[])
+}
+
+/// [`build`], the includes allowed under `allowed` too (`--allow-path`).
+pub fn build_allowing(
+    registry: &Registry,
+    path: &Path,
+    rules: Option<SubstitutionRules>,
+    allowed: &[PathBuf],
+) -> Result<Tree, Diagnostics> {
+    let files = TreeFiles::load_allowing(path, allowed)?;
     let mut b = TreeBuilder::new(registry).clock(Arc::new(ManualClock::new()));
     if let Some(r) = rules {
         b = b.substitutions(r);
@@ -109,7 +119,7 @@ pub fn run(args: &TickArgs) -> Outcome {
             return Outcome::BadInput;
         }
     };
-    let mut tree = match build(&registry, &args.tree, None) {
+    let mut tree = match build_allowing(&registry, &args.tree, None, &args.plugins.allow_paths) {
         Ok(t) => t,
         Err(d) => {
             common::print_diagnostics(&d);

@@ -13,11 +13,15 @@ use crate::exit::Outcome;
 
 pub fn run(args: Ur3eArgs) -> Outcome {
     match args.what {
-        Ur3eCommand::FakeController { host, port_offset } => fake_controller(&host, port_offset),
+        Ur3eCommand::FakeController {
+            host,
+            port_offset,
+            object_mm,
+        } => fake_controller(&host, port_offset, object_mm),
     }
 }
 
-fn fake_controller(host: &str, port_offset: u16) -> Outcome {
+fn fake_controller(host: &str, port_offset: u16, object_mm: Option<f64>) -> Outcome {
     let host: IpAddr = match host.parse() {
         Ok(h) => h,
         Err(_) => {
@@ -39,6 +43,13 @@ fn fake_controller(host: &str, port_offset: u16) -> Outcome {
             return Outcome::BadInput;
         }
     };
+    if let Some(mm) = object_mm {
+        let reply = fake.side_channel(&format!("object {mm}"));
+        if reply != "ok" {
+            eprintln!("error: --object-mm {mm}: {}", reply.trim_start_matches("error: "));
+            return Outcome::BadInput;
+        }
+    }
     let p = fake.ports();
     println!(
         "fake UR3e controller on {host}: rtde {}, secondary {}, realtime {}, dashboard {}, gripper {}",

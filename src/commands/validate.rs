@@ -30,9 +30,14 @@ pub struct FileResult {
 }
 
 /// Validate one tree file against `registry`; with `btcpp`, add the portability warnings.
-pub fn validate_file(registry: &Registry, path: &Path, btcpp: bool) -> FileResult {
+pub fn validate_file(
+    registry: &Registry,
+    path: &Path,
+    btcpp: bool,
+    allowed: &[std::path::PathBuf],
+) -> FileResult {
     let began = Instant::now();
-    let (problems, warnings) = match TreeFiles::load(path) {
+    let (problems, warnings) = match TreeFiles::load_allowing(path, allowed) {
         Ok(files) => {
             let warnings = if btcpp {
                 btcpp::check(&files)
@@ -125,7 +130,7 @@ pub fn run(args: &ValidateArgs) -> Outcome {
     let results: Vec<FileResult> = args
         .trees
         .iter()
-        .map(|p| validate_file(&registry, p, args.btcpp))
+        .map(|p| validate_file(&registry, p, args.btcpp, &args.plugins.allow_paths))
         .collect();
     let bad = results.iter().any(|r| !r.problems.is_empty());
     match args.format {

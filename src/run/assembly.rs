@@ -1,6 +1,6 @@
 //! [`Assembly`]: the registry, resources, clock and substitution rules a tree is built with.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use hoist_engine::{
@@ -13,12 +13,14 @@ pub struct Assembly {
     pub resources: Resources,
     pub clock: Arc<dyn Clock>,
     pub rules: Option<SubstitutionRules>,
+    /// Directories a tree's includes may read besides its own (`--allow-path`).
+    pub allow_paths: Vec<PathBuf>,
 }
 
 impl Assembly {
     /// Load a tree file (with its includes) and build its main tree.
     pub fn build(&self, path: &Path) -> Result<Tree, Diagnostics> {
-        let files = TreeFiles::load(path)?;
+        let files = TreeFiles::load_allowing(path, &self.allow_paths)?;
         let mut b = TreeBuilder::new(&self.registry)
             .resources(self.resources.clone())
             .clock(self.clock.clone());

@@ -139,6 +139,7 @@ pub fn execute_scenario(scenario: &Scenario, req: &RunRequest) -> RunResult {
         resources: session.resources(),
         clock: clock.clone(),
         rules,
+        allow_paths: req.plugins.allow_paths.clone(),
     };
     let opts = RunOptions {
         tree: tree.clone(),
@@ -207,7 +208,8 @@ fn open_recorder(req: &RunRequest, _scenario: &Scenario) -> Result<Recording, St
     }
 }
 
-/// Substitution rules from a scenario: a JSON or YAML file, or the rules inline.
+/// Substitution rules from a scenario: a JSON or YAML file (a regular file of bounded size, as
+/// a tree file is read), or the rules inline.
 fn load_rules(s: &Substitutions) -> Result<SubstitutionRules, Diagnostics> {
     match s {
         Substitutions::File(p) => {
@@ -215,18 +217,46 @@ fn load_rules(s: &Substitutions) -> Result<SubstitutionRules, Diagnostics> {
             if !yaml {
                 return SubstitutionRules::load(p);
             }
-            let Ok(text) = std::fs::read_to_string(p) else {
-                return SubstitutionRules::load(p); // reports why it cannot be read
+            let text =
+                hoist_engine::document::read_text(p).map_err(|d| Diagnostics(vec![d]))?;
+            // Read as hoist-config reads scenario files: located problems, duplicate keys
+            // named, within the same limits.
+            let name = p.display().to_string();
+            let reading = hoist_config::Document::parse(&text, &name)
+                .map(|doc| doc.read::<serde_json::Value>());
+            let (value, problems) = match reading {
+                Ok(r) => (r.value, r.problems),
+                Err(problems) => (None, problems.0),
             };
-            match serde_saphyr::from_str::<serde_json::Value>(&text) {
-                Ok(v) => SubstitutionRules::from_json(&v.to_string(), p),
-                // Not YAML: the JSON reader names the position.
-                Err(_) => SubstitutionRules::from_json(&text, p),
+            match value {
+                Some(v) if problems.is_empty() => SubstitutionRules::from_json(&v.to_string(), p),
+                _ => Err(Diagnostics(
+                    problems.iter().map(|x| rules_problem(p, x)).collect(),
+                )),
             }
         }
         Substitutions::Inline(v) => {
             SubstitutionRules::from_json(&v.to_string(), Path::new("scenario substitutions"))
         }
+    }
+}
+
+/// A problem of a YAML substitution file as the engine reports problems of rules.
+fn rules_problem(file: &Path, p: &hoist_config::Problem) -> hoist_engine::Diagnostic {
+    let (line, col) = p.at.line_col.unwrap_or((1, 1));
+    let n = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
+    let reason = if p.key.is_empty() {
+        p.message.clone()
+    } else {
+        format!("{}: {}", p.key, p.message)
+    };
+    hoist_engine::Diagnostic {
+        location: hoist_engine::Location {
+            file: file.to_path_buf(),
+            pos: hoist_engine::Pos::new(n(line), n(col)),
+        },
+        node_path: None,
+        problem: hoist_engine::Problem::MalformedRules { reason },
     }
 }
 

@@ -18,6 +18,58 @@ pub use xml_write::to_xml;
 pub use yaml_read::parse_yaml;
 pub use yaml_write::to_yaml;
 
+/// The largest tree, include or substitution file read (bytes); the largest shipped tree is a
+/// few hundred KB.
+pub const MAX_FILE_BYTES: u64 = 8 << 20;
+
+/// Read `path` as the text of a tree or substitution file: a regular file (a FIFO could block
+/// forever and a device never end, so neither is opened), at most [`MAX_FILE_BYTES`] (checked
+/// while reading too, for a file that grows), and UTF-8 — a bad byte is reported at its line
+/// and column.
+pub fn read_text(path: &Path) -> Result<String, Diagnostic> {
+    use std::io::Read;
+    let fail = |pos: Pos, reason: String| Diagnostic {
+        location: Location {
+            file: path.to_path_buf(),
+            pos,
+        },
+        node_path: None,
+        problem: Problem::Unreadable { reason },
+    };
+    let meta = std::fs::metadata(path).map_err(|e| fail(Pos::new(1, 1), e.to_string()))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() { "a directory" } else { "not a regular file" };
+        return Err(fail(Pos::new(1, 1), what.into()));
+    }
+    let too_large = || {
+        fail(
+            Pos::new(1, 1),
+            format!("larger than the {MAX_FILE_BYTES} bytes a tree file may have"),
+        )
+    };
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| fail(Pos::new(1, 1), e.to_string()))?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = 1 + good.iter().filter(|b| **b == b'\n').count();
+        let start = good.iter().rposition(|b| *b == b'\n').map_or(0, |i| i + 1);
+        let col = 1 + String::from_utf8_lossy(&good[start..]).chars().count();
+        let n = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
+        Diagnostic {
+            problem: Problem::NotUtf8,
+            ..fail(Pos::new(n(line), n(col)), String::new())
+        }
+    })
+}
+
 /// The two spellings of a tree file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
@@ -168,7 +220,7 @@ impl Document {
         }
     }
 
-    /// Read and parse a file (format from its extension).
+    /// Read and parse a file (format from its extension), within [`read_text`]'s limits.
     ///
     /// The path `-` reads standard input: named `<stdin>` in messages, XML if its first
     /// non-blank character is `<` and YAML otherwise, its includes relative to the current
@@ -187,16 +239,27 @@ impl Document {
         if path == Path::new("-") {
             let name = Path::new(STDIN_NAME);
             let mut text = String::new();
-            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+            std::io::Read::read_to_string(
+                &mut std::io::Read::take(std::io::stdin(), MAX_FILE_BYTES + 1),
+                &mut text,
+            )
                 .map_err(|e| unreadable(name, e))?;
             let format = if text.trim_start().starts_with('<') {
                 Format::Xml
             } else {
                 Format::Yaml
             };
+            if text.len() as u64 > MAX_FILE_BYTES {
+                return Err(unreadable(
+                    name,
+                    std::io::Error::other(format!(
+                        "larger than the {MAX_FILE_BYTES} bytes a tree file may have"
+                    )),
+                ));
+            }
             return Document::parse(&text, name, format);
         }
-        let text = std::fs::read_to_string(path).map_err(|e| unreadable(path, e))?;
+        let text = read_text(path)?;
         Document::parse(&text, path, Format::of_path(path))
     }
 

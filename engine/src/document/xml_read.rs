@@ -65,10 +65,10 @@ pub fn parse_xml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
                         format!("<BehaviorTree ID=\"{id}\"> must have exactly one child node"),
                     ));
                 };
-                if depth_of(first, 0) > MAX_DEPTH {
+                if let Some(deep) = too_deep(first) {
                     return Err(bad(
-                        first.range().start,
-                        format!("the tree is nested deeper than {MAX_DEPTH} levels"),
+                        deep.range().start,
+                        format!("the tree is nested deeper than {MAX_DEPTH} levels: this element is past the limit"),
                     ));
                 }
                 doc.trees.push(TreeDef {
@@ -110,18 +110,20 @@ pub fn parse_xml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
 /// Deeper trees are refused rather than risking the stack of every later stage.
 pub(crate) const MAX_DEPTH: usize = 128;
 
-fn depth_of(node: roxmltree::Node, d: usize) -> usize {
-    // Iterative, so that the check itself cannot overflow.
-    let mut max = d;
-    let mut stack = vec![(node, d)];
+/// The first element (in document order) past [`MAX_DEPTH`] levels below `node` (as the YAML
+/// reader counts): where the limit is crossed, not the tree's root. Iterative, so that the check
+/// itself cannot overflow.
+fn too_deep<'a, 'i>(node: roxmltree::Node<'a, 'i>) -> Option<roxmltree::Node<'a, 'i>> {
+    let mut stack = vec![(node, 0)];
     while let Some((n, d)) = stack.pop() {
-        max = max.max(d);
-        if max > MAX_DEPTH {
-            return max;
+        if d > MAX_DEPTH {
+            return Some(n);
         }
-        stack.extend(n.children().filter(|c| c.is_element()).map(|c| (c, d + 1)));
+        // Reversed, so that the first child is looked at first.
+        let children: Vec<_> = n.children().filter(|c| c.is_element()).collect();
+        stack.extend(children.into_iter().rev().map(|c| (c, d + 1)));
     }
-    max
+    None
 }
 
 fn element(node: roxmltree::Node, pos: &dyn Fn(usize) -> Pos) -> Element {

@@ -96,7 +96,7 @@ impl Reader<'_> {
             return Err(self.bad(
                 n,
                 format!(
-                    "the tree is nested deeper than {} levels",
+                    "the tree is nested deeper than {} levels: this node is past the limit",
                     super::xml_read::MAX_DEPTH
                 ),
             ));

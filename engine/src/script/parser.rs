@@ -69,9 +69,12 @@ impl Parser {
     fn deeper(&mut self) -> Result<(), ParseError> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
-            return Err(self.error(&format!(
-                "expression nested deeper than {MAX_DEPTH} levels (brackets and chained operators)"
-            )));
+            return Err(ParseError::new(
+                self.col(),
+                format!(
+                    "expression nested deeper than {MAX_DEPTH} levels (brackets, prefix and chained operators count)"
+                ),
+            ));
         }
         Ok(())
     }
