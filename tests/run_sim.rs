@@ -93,7 +93,14 @@ fn pulling_the_rope_tilts_the_plate_as_the_tackle_says() {
 
 #[test]
 fn letting_go_of_the_loaded_rope_drops_the_plate_and_says_so() {
-    let (code, out, r) = run_report(&["run", "tests/fixtures/run/pull_and_release.xml", "--quiet"]);
+    // The fixture includes trees/basic_pull.xml, outside its own directory: allowed by name.
+    let (code, out, r) = run_report(&[
+        "run",
+        "tests/fixtures/run/pull_and_release.xml",
+        "--allow-path",
+        "trees",
+        "--quiet",
+    ]);
     assert_eq!(code, 0, "{out}");
     assert_eq!(num(&r, "summary.rope_drops"), 1.0);
     assert!(num(&r, "plate.final_tilt_deg").abs() < 0.5, "{r:#}");

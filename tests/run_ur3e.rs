@@ -208,3 +208,53 @@ fn dropped_connection_halts_the_tree_and_the_rope_stays_held() {
     );
     assert!(q0 < 186f64.to_radians(), "the arm ran its pull to the end");
 }
+
+/// docs/real-robot.md's dry run, as written: two `hoist ur3e fake-controller` processes (the
+/// left one started with the rope between its fingers, `--object-mm 12`; without it the smoke
+/// tree's grasp fails, which the guide once did not say) and `ur3e/robot.example.yaml` with
+/// their port offsets — only the timeouts loosened for a loaded test machine.
+#[test]
+fn the_guides_dry_run_passes_with_the_cli_fakes() {
+    use std::io::{BufRead, BufReader};
+    // Offsets away from the guide's 0 and 100 and from other test processes.
+    let base = 1000 + (std::process::id() % 400) as u16 * 2;
+    let start = |offset: u16, object: bool| {
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_hoist"));
+        cmd.args(["ur3e", "fake-controller", "--port-offset", &offset.to_string()]);
+        if object {
+            cmd.args(["--object-mm", "12"]);
+        }
+        let mut child = cmd
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("start a fake controller");
+        let mut first = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        assert!(first.starts_with("fake UR3e controller on"), "{first}");
+        child
+    };
+    let mut fakes = [start(base, true), start(base + 1, false)];
+    let example = std::fs::read_to_string(repo().join("ur3e/robot.example.yaml")).unwrap();
+    let text = example
+        .replace("port_offset: 0", &format!("port_offset: {base}"))
+        .replace("port_offset: 100", &format!("port_offset: {}", base + 1))
+        .replace("watchdog_ms: 100", "watchdog_ms: 200")
+        .replace("stream_timeout_ms: 20 ", "stream_timeout_ms: 150 ")
+        .replace("connect_timeout_ms: 2000", "connect_timeout_ms: 5000");
+    assert_ne!(text, example);
+    let dir = tempfile::tempdir().unwrap();
+    let robot = dir.path().join("robot.yaml");
+    std::fs::write(&robot, text).unwrap();
+    let report = dir.path().join("report.json");
+    let (code, out) = finish(start_run(&robot, &report));
+    for f in &mut fakes {
+        let _ = f.kill();
+        let _ = f.wait();
+    }
+    assert_eq!(code, 0, "{out}");
+    assert_eq!(read_report(&report)["blackboard"]["left_holds"], true);
+}

@@ -6,6 +6,7 @@ mod docs;
 mod engine_cli;
 mod experiment;
 mod hardening;
+mod hostile_inputs;
 mod lift;
 mod outputs;
 mod plugins;
