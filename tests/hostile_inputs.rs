@@ -103,7 +103,7 @@ fn includes_outside_the_tree_need_allow_path() {
     for cmd in ["validate", "tick"] {
         let (code, out, err) = hoist(&[cmd, top]);
         assert_eq!(code, 2, "{cmd}: {out}{err}");
-        assert!(err.contains("top.xml:1:45: include \"../lib.xml\": ") && err.contains("outside the tree's directory"), "{err}");
+        assert!(err.contains("top.xml:1:49: include \"../lib.xml\": ") && err.contains("outside the tree's directory"), "{err}");
         let allow = d.path().to_str().unwrap();
         let (code, out, err) = hoist(&[cmd, top, "--allow-path", allow]);
         assert_eq!(code, 0, "{cmd} --allow-path: {out}{err}");

@@ -216,8 +216,9 @@ fn dropped_connection_halts_the_tree_and_the_rope_stays_held() {
 #[test]
 fn the_guides_dry_run_passes_with_the_cli_fakes() {
     use std::io::{BufRead, BufReader};
-    // Offsets away from the guide's 0 and 100 and from other test processes.
-    let base = 1000 + (std::process::id() % 400) as u16 * 2;
+    // Offsets away from the guide's 0 and 100 and from other test processes, 100 apart as
+    // in the guide (the script ports 30002–30004 are neighbours).
+    let base = 1000 + (std::process::id() % 150) as u16 * 5;
     let start = |offset: u16, object: bool| {
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_hoist"));
         cmd.args(["ur3e", "fake-controller", "--port-offset", &offset.to_string()]);
@@ -230,22 +231,35 @@ fn the_guides_dry_run_passes_with_the_cli_fakes() {
             .stderr(Stdio::piped())
             .spawn()
             .expect("start a fake controller");
-        let mut first = String::new();
-        BufReader::new(child.stdout.take().unwrap())
-            .read_line(&mut first)
-            .unwrap();
-        assert!(first.starts_with("fake UR3e controller on"), "{first}");
+        // Keep reading its stdout (a closed pipe would fail the fake's next line).
+        let (tx, rx) = std::sync::mpsc::channel();
+        let stdout = child.stdout.take().unwrap();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines() {
+                let _ = tx.send(line.unwrap_or_default());
+            }
+        });
+        let first = rx.recv_timeout(Duration::from_secs(30)).unwrap_or_default();
+        if !first.starts_with("fake UR3e controller on") {
+            let _ = child.kill();
+            let out = child.wait_with_output().unwrap();
+            panic!("{first}{}", String::from_utf8_lossy(&out.stderr));
+        }
         child
     };
-    let mut fakes = [start(base, true), start(base + 1, false)];
+    let mut fakes = [start(base, true), start(base + 100, false)];
     let example = std::fs::read_to_string(repo().join("ur3e/robot.example.yaml")).unwrap();
     let text = example
-        .replace("port_offset: 0", &format!("port_offset: {base}"))
-        .replace("port_offset: 100", &format!("port_offset: {}", base + 1))
+        .replace("port_offset: 100\n", &format!("port_offset: {}\n", base + 100))
+        .replace("port_offset: 0\n", &format!("port_offset: {base}\n"))
         .replace("watchdog_ms: 100", "watchdog_ms: 200")
         .replace("stream_timeout_ms: 20 ", "stream_timeout_ms: 150 ")
         .replace("connect_timeout_ms: 2000", "connect_timeout_ms: 5000");
-    assert_ne!(text, example);
+    assert!(
+        text.contains(&format!("port_offset: {base}\n"))
+            && text.contains(&format!("port_offset: {}\n", base + 100)),
+        "{text}"
+    );
     let dir = tempfile::tempdir().unwrap();
     let robot = dir.path().join("robot.yaml");
     std::fs::write(&robot, text).unwrap();

@@ -280,7 +280,7 @@ pub fn parse_f64(s: &str) -> Result<f64, String> {
 pub fn parse_i64(s: &str) -> Result<i64, String> {
     let digits = s.strip_prefix('-').unwrap_or(s);
     if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
-        return Err(format!("\"{s}\" is not an integer (decimal digits only)"));
+        return Err(format!("\"{s}\" is not an integer"));
     }
     s.parse::<i64>().map_err(|_| {
         format!(
@@ -293,8 +293,9 @@ pub fn parse_i64(s: &str) -> Result<i64, String> {
 
 /// `i` does not fit a port whose type holds `min..=max`: say which values do (an unsigned port
 /// takes what the engine's 64-bit signed integers hold).
-fn out_of_range(i: i64, min: i128, max: i128) -> String {
-    format!("{i} is out of range: from {min} to {}", max.min(i128::from(i64::MAX)))
+fn out_of_range(i: i64, name: &str, min: i128, max: i128) -> String {
+    let max = max.min(i128::from(i64::MAX));
+    format!("{i} is out of range for {name} ({min} to {max})")
 }
 
 macro_rules! int_port_value {
@@ -316,14 +317,14 @@ macro_rules! int_port_value {
                     }
                     other => return Err(format!("holds a {}, not a number", other.type_name())),
                 };
-                <$t>::try_from(i).map_err(|_| out_of_range(i, <$t>::MIN as i128, <$t>::MAX as i128))
+                <$t>::try_from(i).map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
             }
             fn into_value(self) -> Value {
                 Value::Int(self as i64)
             }
             fn parse(s: &str) -> Result<Self, String> {
                 let i = parse_i64(s)?;
-                <$t>::try_from(i).map_err(|_| out_of_range(i, <$t>::MIN as i128, <$t>::MAX as i128))
+                <$t>::try_from(i).map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
             }
         }
     };

@@ -183,9 +183,9 @@ fn integer_ports_read_plain_decimals_only() {
     let e = <u64 as PortValue>::parse("18446744073709551615").unwrap_err();
     assert!(e.contains("out of range") && !e.contains("not an integer"), "{e}");
     let e = <i32 as PortValue>::parse("3000000000").unwrap_err();
-    assert_eq!(e, "3000000000 is out of range: from -2147483648 to 2147483647");
+    assert_eq!(e, "3000000000 is out of range for int (-2147483648 to 2147483647)");
     let e = <u32 as PortValue>::parse("-1").unwrap_err();
-    assert_eq!(e, "-1 is out of range: from 0 to 4294967295");
+    assert_eq!(e, "-1 is out of range for unsigned int (0 to 4294967295)");
     // Strings on the blackboard convert the same way.
     assert!(<i32 as PortValue>::from_value(&Value::Str(" 3".into())).is_err());
     for bad in [" 1.5", "+1.5", "nan", "inf", "-inf", "1e999", "1.5x"] {
