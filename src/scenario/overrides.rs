@@ -14,10 +14,28 @@ pub fn parse_assignment(assignment: &str) -> Result<(Vec<String>, Value), String
     let value: Value = if value.trim().is_empty() {
         Value::Null
     } else {
-        serde_saphyr::from_str(value)
-            .map_err(|e| format!("value is not YAML: {}", e.without_snippet()))?
+        // Read as scenario files are read: duplicate keys, NaN and limits in plain words.
+        let doc = hoist_config::Document::parse(value, "VALUE")
+            .map_err(|p| format!("the value is not YAML: {}", messages(&p.0)))?;
+        let r = doc.read::<Value>();
+        match r.value {
+            Some(v) if r.problems.is_empty() => v,
+            _ => return Err(format!("the value: {}", messages(&r.problems))),
+        }
     };
     Ok((key.split('.').map(str::to_owned).collect(), value))
+}
+
+/// Problems of a value, without its (one-line) position.
+fn messages(problems: &[hoist_config::Problem]) -> String {
+    let text: Vec<String> = problems
+        .iter()
+        .map(|p| match p.key.as_str() {
+            "" => p.message.clone(),
+            k => format!("{k}: {}", p.message),
+        })
+        .collect();
+    text.join("; ")
 }
 
 /// Put `value` at `path` in `doc`, creating mappings on the way.

@@ -91,15 +91,14 @@ impl Default for ObstacleDistribution {
 impl Distribution {
     /// The distribution of a YAML file (`--distribution`): the defaults with the file's keys.
     pub fn from_yaml(text: &str, path: &std::path::Path) -> Result<Distribution, String> {
-        serde_saphyr::from_str(text).map_err(|e| {
-            let at = e
-                .location()
-                .map(|l| format!(":{}:{}", l.line(), l.column()))
-                .unwrap_or_default();
-            let msg = e.without_snippet().to_string();
-            let msg = msg.lines().next().unwrap_or_default().to_owned();
-            format!("{}{at}: {msg}", path.display())
-        })
+        // Read as scenario files are: every problem at once, located, in plain words.
+        let doc = hoist_config::Document::parse(text, &path.display().to_string())
+            .map_err(|p| p.to_string())?;
+        let r = doc.read::<Distribution>();
+        match r.value {
+            Some(d) if r.problems.is_empty() => Ok(d),
+            _ => Err(hoist_config::Problems(r.problems).to_string()),
+        }
     }
 
     /// This distribution with `--dist KEY=VALUE` assignments (dotted keys, YAML values).
