@@ -21,7 +21,10 @@ fn hoist_test_without_tests_is_bad_input() {
     let empty = d.path().to_str().unwrap();
     let (code, out, err) = hoist(&["test", empty]);
     assert_eq!(code, 2, "{out}{err}");
-    assert!(err.contains("no tests (a test is a scenario file with an expect: section)"), "{err}");
+    assert!(
+        err.contains("no tests (a test is a scenario file with an expect: section)"),
+        "{err}"
+    );
     assert!(!out.contains("0 passed"), "{out}");
     // Worlds without expect: are not tests either.
     std::fs::write(
@@ -78,7 +81,10 @@ fn integer_ports_refuse_hex_signs_and_spaces() {
         .unwrap();
         let (code, out, err) = hoist(&["validate", p.to_str().unwrap()]);
         assert_eq!(code, 2, "{value:?} accepted: {out}{err}");
-        assert!(err.contains(":1:65: port \"num_cycles\" of Repeat") && err.contains(want), "{err}");
+        assert!(
+            err.contains(":1:65: port \"num_cycles\" of Repeat") && err.contains(want),
+            "{err}"
+        );
     }
 }
 
@@ -103,7 +109,11 @@ fn includes_outside_the_tree_need_allow_path() {
     for cmd in ["validate", "tick"] {
         let (code, out, err) = hoist(&[cmd, top]);
         assert_eq!(code, 2, "{cmd}: {out}{err}");
-        assert!(err.contains("top.xml:1:49: include \"../lib.xml\": ") && err.contains("outside the tree's directory"), "{err}");
+        assert!(
+            err.contains("top.xml:1:49: include \"../lib.xml\": ")
+                && err.contains("outside the tree's directory"),
+            "{err}"
+        );
         let allow = d.path().to_str().unwrap();
         let (code, out, err) = hoist(&[cmd, top, "--allow-path", allow]);
         assert_eq!(code, 0, "{cmd} --allow-path: {out}{err}");
@@ -122,14 +132,27 @@ fn a_substitution_file_is_read_like_a_tree_file() {
     let run = |subs: &str| {
         let s = d.path().join("s.yaml");
         std::fs::write(&s, format!("{world}substitutions: {subs}\n")).unwrap();
-        hoist(&["run", "trees/basic_pull.xml", "--scenario", s.to_str().unwrap(), "--quiet"])
+        hoist(&[
+            "run",
+            "trees/basic_pull.xml",
+            "--scenario",
+            s.to_str().unwrap(),
+            "--quiet",
+        ])
     };
     let began = std::time::Instant::now();
     let (code, out, err) = run("/dev/zero");
     assert_eq!(code, 2, "{out}{err}");
-    assert!(err.contains("/dev/zero:1:1: cannot read the file: not a regular file"), "{err}");
+    assert!(
+        err.contains("/dev/zero:1:1: cannot read the file: not a regular file"),
+        "{err}"
+    );
     assert!(began.elapsed().as_secs() < 60);
-    std::fs::write(d.path().join("dup.yaml"), "TestNodeConfigs: {}\nTestNodeConfigs: {}\n").unwrap();
+    std::fs::write(
+        d.path().join("dup.yaml"),
+        "TestNodeConfigs: {}\nTestNodeConfigs: {}\n",
+    )
+    .unwrap();
     let (code, out, err) = run("dup.yaml");
     assert_eq!(code, 2, "{out}{err}");
     assert!(
@@ -183,7 +206,17 @@ fn five_mistakes_in_a_scenario_give_five_located_lines() {
 
 #[test]
 fn the_fake_controller_refuses_an_object_no_gripper_holds() {
-    let (code, out, err) = hoist(&["ur3e", "fake-controller", "--port-offset", "1999", "--object-mm", "90"]);
+    let (code, out, err) = hoist(&[
+        "ur3e",
+        "fake-controller",
+        "--port-offset",
+        "1999",
+        "--object-mm",
+        "90",
+    ]);
     assert_eq!(code, 2, "{out}{err}");
-    assert!(err.contains("--object-mm 90: '90' is not a width in mm within 0..85"), "{err}");
+    assert!(
+        err.contains("--object-mm 90: '90' is not a width in mm within 0..85"),
+        "{err}"
+    );
 }

@@ -221,7 +221,12 @@ fn the_guides_dry_run_passes_with_the_cli_fakes() {
     let base = 1000 + (std::process::id() % 150) as u16 * 5;
     let start = |offset: u16, object: bool| {
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_hoist"));
-        cmd.args(["ur3e", "fake-controller", "--port-offset", &offset.to_string()]);
+        cmd.args([
+            "ur3e",
+            "fake-controller",
+            "--port-offset",
+            &offset.to_string(),
+        ]);
         if object {
             cmd.args(["--object-mm", "12"]);
         }
@@ -250,7 +255,10 @@ fn the_guides_dry_run_passes_with_the_cli_fakes() {
     let mut fakes = [start(base, true), start(base + 100, false)];
     let example = std::fs::read_to_string(repo().join("ur3e/robot.example.yaml")).unwrap();
     let text = example
-        .replace("port_offset: 100\n", &format!("port_offset: {}\n", base + 100))
+        .replace(
+            "port_offset: 100\n",
+            &format!("port_offset: {}\n", base + 100),
+        )
         .replace("port_offset: 0\n", &format!("port_offset: {base}\n"))
         .replace("watchdog_ms: 100", "watchdog_ms: 200")
         .replace("stream_timeout_ms: 20 ", "stream_timeout_ms: 150 ")

@@ -317,14 +317,16 @@ macro_rules! int_port_value {
                     }
                     other => return Err(format!("holds a {}, not a number", other.type_name())),
                 };
-                <$t>::try_from(i).map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
+                <$t>::try_from(i)
+                    .map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
             }
             fn into_value(self) -> Value {
                 Value::Int(self as i64)
             }
             fn parse(s: &str) -> Result<Self, String> {
                 let i = parse_i64(s)?;
-                <$t>::try_from(i).map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
+                <$t>::try_from(i)
+                    .map_err(|_| out_of_range(i, $name, <$t>::MIN as i128, <$t>::MAX as i128))
             }
         }
     };

@@ -35,10 +35,20 @@ fn load(path: &Path, allowed: &[PathBuf]) -> Result<TreeFiles, String> {
 #[test]
 fn an_include_cycle_is_reported_where_it_closes() {
     let d = tempfile::tempdir().unwrap();
-    let a = write(d.path(), "a.xml", &tree(&["b.xml"], "<BehaviorTree ID=\"M\"><SubTree ID=\"Leaf\"/></BehaviorTree>"));
+    let a = write(
+        d.path(),
+        "a.xml",
+        &tree(
+            &["b.xml"],
+            "<BehaviorTree ID=\"M\"><SubTree ID=\"Leaf\"/></BehaviorTree>",
+        ),
+    );
     write(d.path(), "b.xml", &tree(&["a.xml"], LEAF));
     let err = load(&a, &[]).unwrap_err();
-    assert!(err.ends_with("b.xml:2:3: include \"a.xml\": include cycle: a.xml -> b.xml -> a.xml"), "{err}");
+    assert!(
+        err.ends_with("b.xml:2:3: include \"a.xml\": include cycle: a.xml -> b.xml -> a.xml"),
+        "{err}"
+    );
     // A file including itself.
     let s = write(d.path(), "self.xml", &tree(&["self.xml"], LEAF));
     let err = load(&s, &[]).unwrap_err();
@@ -48,9 +58,30 @@ fn an_include_cycle_is_reported_where_it_closes() {
 #[test]
 fn a_diamond_is_not_a_cycle() {
     let d = tempfile::tempdir().unwrap();
-    let top = write(d.path(), "top.xml", &tree(&["l.xml", "r.xml"], "<BehaviorTree ID=\"M\"><SubTree ID=\"Leaf\"/></BehaviorTree>"));
-    write(d.path(), "l.xml", &tree(&["leaf.xml"], "<BehaviorTree ID=\"L\"><SubTree ID=\"Leaf\"/></BehaviorTree>"));
-    write(d.path(), "r.xml", &tree(&["leaf.xml"], "<BehaviorTree ID=\"R\"><SubTree ID=\"Leaf\"/></BehaviorTree>"));
+    let top = write(
+        d.path(),
+        "top.xml",
+        &tree(
+            &["l.xml", "r.xml"],
+            "<BehaviorTree ID=\"M\"><SubTree ID=\"Leaf\"/></BehaviorTree>",
+        ),
+    );
+    write(
+        d.path(),
+        "l.xml",
+        &tree(
+            &["leaf.xml"],
+            "<BehaviorTree ID=\"L\"><SubTree ID=\"Leaf\"/></BehaviorTree>",
+        ),
+    );
+    write(
+        d.path(),
+        "r.xml",
+        &tree(
+            &["leaf.xml"],
+            "<BehaviorTree ID=\"R\"><SubTree ID=\"Leaf\"/></BehaviorTree>",
+        ),
+    );
     write(d.path(), "leaf.xml", &tree(&[], LEAF));
     let files = load(&top, &[]).expect("a diamond loads");
     assert_eq!(files.docs.len(), 4, "leaf.xml is read once");
@@ -62,7 +93,11 @@ fn includes_stay_inside_the_tree_directory_unless_allowed() {
     let lib = write(d.path(), "lib/leaf.xml", &tree(&[], LEAF));
     let body = "<BehaviorTree ID=\"M\"><SubTree ID=\"Leaf\"/></BehaviorTree>";
     let up = write(d.path(), "trees/up.xml", &tree(&["../lib/leaf.xml"], body));
-    let abs = write(d.path(), "trees/abs.xml", &tree(&[lib.to_str().unwrap()], body));
+    let abs = write(
+        d.path(),
+        "trees/abs.xml",
+        &tree(&[lib.to_str().unwrap()], body),
+    );
     let etc = write(d.path(), "trees/etc.xml", &tree(&["/etc/passwd"], body));
     for top in [&up, &abs] {
         let err = load(top, &[]).unwrap_err();
@@ -98,7 +133,10 @@ fn devices_fifos_and_huge_files_are_refused_at_once() {
     let zero = write(&dir, "zero.xml", &tree(&["/dev/zero"], body));
     let began = Instant::now();
     let err = load(&zero, &[PathBuf::from("/dev")]).unwrap_err();
-    assert!(err.contains("include \"/dev/zero\": cannot read the file: not a regular file"), "{err}");
+    assert!(
+        err.contains("include \"/dev/zero\": cannot read the file: not a regular file"),
+        "{err}"
+    );
     assert!(TreeFiles::load(Path::new("/dev/zero")).is_err());
     // A FIFO nobody writes to (opening it would block forever).
     let fifo = dir.join("fifo.xml");
@@ -116,19 +154,27 @@ fn devices_fifos_and_huge_files_are_refused_at_once() {
     let top = write(&dir, "big_top.xml", &tree(&["big.xml"], body));
     let err = load(&top, &[]).unwrap_err();
     assert!(err.contains("larger than the"), "{err}");
-    assert!(began.elapsed() < Duration::from_secs(5), "{:?}", began.elapsed());
+    assert!(
+        began.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        began.elapsed()
+    );
 }
 
 #[test]
 fn a_bad_utf8_byte_is_located() {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("t.xml");
-    let mut bytes = b"<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence name=\"ab".to_vec();
+    let mut bytes =
+        b"<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence name=\"ab".to_vec();
     bytes.extend([0xff, b'"', b'/', b'>']);
     bytes.extend(b"\n  </BehaviorTree>\n</root>\n");
     std::fs::write(&p, bytes).unwrap();
     let err = load(&p, &[]).unwrap_err();
-    assert!(err.ends_with("t.xml:3:23: not UTF-8 text: the byte here is not part of a UTF-8 character"), "{err}");
+    assert!(
+        err.ends_with("t.xml:3:23: not UTF-8 text: the byte here is not part of a UTF-8 character"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -149,7 +195,10 @@ fn a_tree_too_deep_is_reported_where_it_crosses_the_limit() {
         .to_string();
     // Line 2 holds the root (level 0); the first element past 128 levels below it is on line
     // 2 + 129, not the root the message once pointed at.
-    assert!(err.starts_with("t.xml:131:1: the tree is nested deeper than 128 levels"), "{err}");
+    assert!(
+        err.starts_with("t.xml:131:1: the tree is nested deeper than 128 levels"),
+        "{err}"
+    );
     // The YAML spelling points at the node past the limit too (here on one line: the 130th
     // `Inverter`, at column 5 + 11 · 129).
     let n = 140;
@@ -181,9 +230,15 @@ fn integer_ports_read_plain_decimals_only() {
     assert_eq!(<i32 as PortValue>::parse("-3"), Ok(-3));
     assert_eq!(<u64 as PortValue>::parse("3"), Ok(3));
     let e = <u64 as PortValue>::parse("18446744073709551615").unwrap_err();
-    assert!(e.contains("out of range") && !e.contains("not an integer"), "{e}");
+    assert!(
+        e.contains("out of range") && !e.contains("not an integer"),
+        "{e}"
+    );
     let e = <i32 as PortValue>::parse("3000000000").unwrap_err();
-    assert_eq!(e, "3000000000 is out of range for int (-2147483648 to 2147483647)");
+    assert_eq!(
+        e,
+        "3000000000 is out of range for int (-2147483648 to 2147483647)"
+    );
     let e = <u32 as PortValue>::parse("-1").unwrap_err();
     assert_eq!(e, "-1 is out of range for unsigned int (0 to 4294967295)");
     // Strings on the blackboard convert the same way.

@@ -373,7 +373,11 @@ mod tests {
         // Issue 16: a translation of 1e155 overflowed the squares and gave 8 solutions of NaN.
         for x in [1e155, 1e300, f64::MAX, f64::INFINITY, f64::NAN] {
             let sols = solve_rp(&DH, &Matrix3::identity(), &Vector3::new(x, 0.0, 0.0));
-            assert!(sols.is_empty(), "x = {x}: {:?}", sols.iter().collect::<Vec<_>>());
+            assert!(
+                sols.is_empty(),
+                "x = {x}: {:?}",
+                sols.iter().collect::<Vec<_>>()
+            );
         }
         let r = Matrix3::from_element(f64::NAN);
         assert!(solve_rp(&DH, &r, &Vector3::new(0.2, 0.1, 0.2)).is_empty());

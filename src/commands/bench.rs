@@ -56,10 +56,10 @@ fn bench_tick(registry: &Registry, tree: &Path, ticks: u64) -> Outcome {
 }
 
 fn bench_load(registry: &Registry, tree: &Path, reps: u64) -> Outcome {
-    let text = match std::fs::read_to_string(tree) {
+    let text = match hoist_engine::document::read_text(tree) {
         Ok(t) => t,
-        Err(e) => {
-            eprintln!("error: {}: {e}", tree.display());
+        Err(d) => {
+            common::print_diagnostics(&hoist_engine::Diagnostics(vec![d]));
             return Outcome::BadInput;
         }
     };

@@ -7,7 +7,7 @@
 //! lines are skipped. The first malformed line stops the command with its line number and
 //! exit code 2.
 
-use std::io::{BufRead, Write};
+use std::io::{BufRead, Read, Write};
 
 use hoist_robot::{ArmId, Layout, Robot, ik};
 use nalgebra::{Matrix3, Matrix4, Rotation3, UnitQuaternion};
@@ -35,19 +35,38 @@ pub fn run(args: &IkArgs) -> Outcome {
     }
 }
 
-fn run_on(args: &IkArgs, input: impl BufRead, out: &mut impl Write) -> Result<(), String> {
+/// The longest request line (bytes): a pose is about 200; a line that never ends (`< /dev/zero`)
+/// must not grow without bound.
+const MAX_LINE_BYTES: u64 = 64 * 1024;
+
+fn run_on(args: &IkArgs, mut input: impl BufRead, out: &mut impl Write) -> Result<(), String> {
     let robot = Robot::new(Layout::default()).map_err(|e| e.to_string())?;
     let arm = match args.arm {
         ArmArg::Left => ArmId::Left,
         ArmArg::Right => ArmId::Right,
     };
-    for (i, line) in input.lines().enumerate() {
-        let n = i + 1;
-        let line = line.map_err(|e| format!("stdin line {n}: {e}"))?;
+    let mut bytes = Vec::new();
+    for n in 1.. {
+        bytes.clear();
+        let read = (&mut input)
+            .take(MAX_LINE_BYTES + 1)
+            .read_until(b'\n', &mut bytes)
+            .map_err(|e| format!("stdin line {n}: {e}"))?;
+        if read == 0 {
+            break;
+        }
+        if bytes.len() as u64 > MAX_LINE_BYTES {
+            return Err(format!(
+                "stdin line {n}: longer than {MAX_LINE_BYTES} bytes"
+            ));
+        }
+        let line = std::str::from_utf8(&bytes)
+            .map_err(|_| format!("stdin line {n}: not UTF-8 text"))?
+            .trim_end_matches(['\n', '\r']);
         if line.trim().is_empty() {
             continue;
         }
-        let pose = parse_pose(&line).map_err(|e| format!("stdin line {n}: {e}"))?;
+        let pose = parse_pose(line).map_err(|e| format!("stdin line {n}: {e}"))?;
         // The CLI's contract is the flange pose; world poses go through the arm's base.
         let base_pose = match args.frame {
             IkFrame::Base => pose,
@@ -132,6 +151,22 @@ mod tests {
                 .zip(q)
                 .all(|(a, b)| (a.as_f64().unwrap() - b).abs() < 1e-9)
         }));
+    }
+
+    #[test]
+    fn absurd_translations_and_endless_lines_are_answered() {
+        // Issue 16: 1e155 gave 8 solutions of null joints; a line without end grew unbounded.
+        let far = "{\"pose\": [1,0,0,1e155, 0,1,0,0, 0,0,1,0, 0,0,0,1]}\n";
+        assert_eq!(
+            run_text(IkFrame::World, far).unwrap(),
+            "{\"solutions\":[]}\n"
+        );
+        let endless = "[".repeat(MAX_LINE_BYTES as usize + 10);
+        let err = run_text(IkFrame::Base, &endless).unwrap_err();
+        assert_eq!(
+            err,
+            format!("stdin line 1: longer than {MAX_LINE_BYTES} bytes")
+        );
     }
 
     #[test]

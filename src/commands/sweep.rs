@@ -17,8 +17,8 @@ use crate::experiment::sweep::{
 fn distribution(a: &SweepArgs) -> Result<Distribution, Vec<String>> {
     let base = match &a.distribution {
         Some(path) => {
-            let text = hoist_config::read_text(path)
-                .map_err(|p| vec![format!("--distribution {p}")])?;
+            let text =
+                hoist_config::read_text(path).map_err(|p| vec![format!("--distribution {p}")])?;
             Distribution::from_yaml(&text, path).map_err(|e| vec![e])?
         }
         None => Distribution::default(),

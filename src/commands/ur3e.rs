@@ -46,7 +46,10 @@ fn fake_controller(host: &str, port_offset: u16, object_mm: Option<f64>) -> Outc
     if let Some(mm) = object_mm {
         let reply = fake.side_channel(&format!("object {mm}"));
         if reply != "ok" {
-            eprintln!("error: --object-mm {mm}: {}", reply.trim_start_matches("error: "));
+            eprintln!(
+                "error: --object-mm {mm}: {}",
+                reply.trim_start_matches("error: ")
+            );
             return Outcome::BadInput;
         }
     }

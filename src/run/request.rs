@@ -217,8 +217,7 @@ fn load_rules(s: &Substitutions) -> Result<SubstitutionRules, Diagnostics> {
             if !yaml {
                 return SubstitutionRules::load(p);
             }
-            let text =
-                hoist_engine::document::read_text(p).map_err(|d| Diagnostics(vec![d]))?;
+            let text = hoist_engine::document::read_text(p).map_err(|d| Diagnostics(vec![d]))?;
             // Read as hoist-config reads scenario files: located problems, duplicate keys
             // named, within the same limits.
             let name = p.display().to_string();

@@ -38,7 +38,11 @@ pub fn read_text(path: &Path) -> Result<String, Diagnostic> {
     };
     let meta = std::fs::metadata(path).map_err(|e| fail(Pos::new(1, 1), e.to_string()))?;
     if !meta.is_file() {
-        let what = if meta.is_dir() { "a directory" } else { "not a regular file" };
+        let what = if meta.is_dir() {
+            "a directory"
+        } else {
+            "not a regular file"
+        };
         return Err(fail(Pos::new(1, 1), what.into()));
     }
     let too_large = || {

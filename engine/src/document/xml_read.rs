@@ -68,7 +68,9 @@ pub fn parse_xml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
                 if let Some(deep) = too_deep(first) {
                     return Err(bad(
                         deep.range().start,
-                        format!("the tree is nested deeper than {MAX_DEPTH} levels: this element is past the limit"),
+                        format!(
+                            "the tree is nested deeper than {MAX_DEPTH} levels: this element is past the limit"
+                        ),
                     ));
                 }
                 doc.trees.push(TreeDef {
