@@ -13,6 +13,25 @@ use nalgebra::{Matrix4, Point3};
 use crate::error::Ur3eError;
 use crate::robot_file::{CameraConfig, CloudSourceConfig};
 
+/// The largest frame file read (bytes): a 640 × 480 cloud of 16-byte points is 5 MB.
+pub const MAX_FRAME_BYTES: u64 = 256 << 20;
+
+/// The size of frame file `path`, if it may be read: a regular file (a FIFO would block the
+/// run, a device never end) of at most [`MAX_FRAME_BYTES`].
+fn frame_size(path: &Path) -> Result<u64, String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read: {e}"))?;
+    if !meta.is_file() {
+        return Err("cannot read: not a regular file".into());
+    }
+    if meta.len() > MAX_FRAME_BYTES {
+        return Err(format!(
+            "{} bytes is larger than the {MAX_FRAME_BYTES} bytes a frame may have",
+            meta.len()
+        ));
+    }
+    Ok(meta.len())
+}
+
 /// Read one frame file by its extension.
 pub fn read_file(path: &Path) -> Result<Vec<Point3<f64>>, Ur3eError> {
     let ext = path

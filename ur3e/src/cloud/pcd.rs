@@ -32,7 +32,11 @@ fn value(bytes: &[u8], kind: char) -> Option<f64> {
 
 /// The points of a PCD file, in the file's frame and unit.
 pub fn read(path: &Path) -> Result<Vec<Point3<f64>>, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("cannot read: {e}"))?;
+    let size = super::frame_size(path)?;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| std::io::Read::read_to_end(&mut std::io::Read::take(f, size), &mut bytes))
+        .map_err(|e| format!("cannot read: {e}"))?;
     parse(&bytes)
 }
 
@@ -131,7 +135,8 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<Point3<f64>>, String> {
     };
     let (ix, iy, iz) = (index("x")?, index("y")?, index("z")?);
     let n = points.ok_or("no POINTS line")?;
-    let mut out = Vec::with_capacity(n);
+    // POINTS is the header's word: reserve only what the bytes could hold.
+    let mut out = Vec::with_capacity(n.min(bytes.len() - at));
     let mut push = |p: Point3<f64>| {
         if p.iter().all(|c| c.is_finite()) {
             out.push(p);
@@ -162,14 +167,20 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<Point3<f64>>, String> {
             }
         }
         "binary" => {
-            let stride: usize = fields.iter().map(|f| f.size * f.count).sum();
+            // SIZE, COUNT and POINTS are the header's words: checked, so a huge one is a
+            // message rather than an overflow.
+            let stride = fields
+                .iter()
+                .try_fold(0usize, |s, f| s.checked_add(f.size.checked_mul(f.count)?))
+                .ok_or("SIZE × COUNT is too large")?;
             let offset = |i: usize| fields[..i].iter().map(|f| f.size * f.count).sum::<usize>();
             let body = &bytes[at..];
-            if body.len() < stride * n {
+            let need = stride.checked_mul(n);
+            if need.is_none_or(|need| body.len() < need) {
+                let need = need.map_or("more than memory can hold".into(), |x| x.to_string());
                 return Err(format!(
-                    "binary data holds {} bytes, {n} points of {stride} bytes need {}",
+                    "binary data holds {} bytes, {n} points of {stride} bytes need {need}",
                     body.len(),
-                    stride * n
                 ));
             }
             for k in 0..n {
@@ -194,6 +205,29 @@ pub fn parse(bytes: &[u8]) -> Result<Vec<Point3<f64>>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_header_counts_are_messages() {
+        // A header's POINTS or SIZE once went straight into an allocation or a multiplication.
+        let head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+        for (points, data) in [
+            (usize::MAX, "ascii"),
+            (usize::MAX, "binary"),
+            (1 << 40, "binary"),
+        ] {
+            let text = format!("{head}POINTS {points}\nDATA {data}\n0 0 0\n");
+            let r = parse(text.as_bytes());
+            assert!(
+                r.is_err() || r.as_ref().is_ok_and(|p| p.len() == 1),
+                "{r:?}"
+            );
+        }
+        let text = format!(
+            "FIELDS x y z\nSIZE {} 4 4\nCOUNT 2 1 1\nPOINTS 1\nDATA binary\n",
+            usize::MAX
+        );
+        assert!(parse(text.as_bytes()).unwrap_err().contains("too large"));
+    }
 
     #[test]
     fn ascii_and_binary_agree() {
