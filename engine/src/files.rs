@@ -161,6 +161,15 @@ fn short(p: &Path) -> String {
         .unwrap_or_else(|| p.display().to_string())
 }
 
+/// `p` with symbolic links resolved and made absolute; for a file that does not exist, its
+/// directory resolved (so a missing include is reported as missing, not as outside).
 fn canonical(p: &Path) -> PathBuf {
-    std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+    if let Ok(c) = std::fs::canonicalize(p) {
+        return c;
+    }
+    let absolute = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    match (absolute.parent(), absolute.file_name()) {
+        (Some(dir), Some(name)) => canonical(dir).join(name),
+        _ => absolute,
+    }
 }

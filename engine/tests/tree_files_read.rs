@@ -109,6 +109,17 @@ fn includes_stay_inside_the_tree_directory_unless_allowed() {
     }
     let err = load(&etc, &[d.path().join("lib")]).unwrap_err();
     assert!(err.contains("/etc/passwd is outside"), "{err}");
+    // A missing file inside the directory is missing, not outside.
+    let missing = write(
+        d.path(),
+        "trees/missing.xml",
+        &tree(&["nowhere/none.xml"], body),
+    );
+    let err = load(&missing, &[]).unwrap_err();
+    assert!(
+        err.contains("include \"nowhere/none.xml\": cannot read the file: No such file"),
+        "{err}"
+    );
     // Below the tree's own directory is inside it.
     let sub = write(d.path(), "trees/sub/leaf.xml", &tree(&[], LEAF));
     let down = write(d.path(), "trees/down.xml", &tree(&["sub/leaf.xml"], body));
