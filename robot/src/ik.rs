@@ -187,7 +187,8 @@ pub fn solve_branches(dh: &DhParams, r: &Matrix3<f64>, p: &Vector3<f64>, mask: u
     // non-finite or absurd position among them, where the squares below would overflow and
     // every joint come out NaN) there is no solution.
     let reach = dh.d1.abs() + dh.a2.abs() + dh.a3.abs() + dh.d4.abs() + dh.d5.abs() + dh.d6.abs();
-    if !(p.norm() <= reach) || !r.iter().all(|x| x.is_finite()) {
+    let norm = p.norm();
+    if norm.is_nan() || norm > reach || !r.iter().all(|x| x.is_finite()) {
         return out;
     }
     let (r11, r12, r13) = (r[(0, 0)], r[(0, 1)], r[(0, 2)]);
