@@ -247,7 +247,7 @@ impl Document {
                 &mut std::io::Read::take(std::io::stdin(), MAX_FILE_BYTES + 1),
                 &mut text,
             )
-                .map_err(|e| unreadable(name, e))?;
+            .map_err(|e| unreadable(name, e))?;
             let format = if text.trim_start().starts_with('<') {
                 Format::Xml
             } else {
