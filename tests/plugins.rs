@@ -739,8 +739,11 @@ fn node_models_show_plugin_nodes_the_same_in_every_format() {
             .unwrap()
             .iter()
             .map(|p| {
+                // What the XML has no place for.
                 let mut p = p.clone();
-                p.as_object_mut().unwrap().remove("required");
+                for k in ["required", "json_type", "allowed"] {
+                    p.as_object_mut().unwrap().remove(k);
+                }
                 p
             })
             .collect();
@@ -786,20 +789,23 @@ fn node_models_show_plugin_nodes_the_same_in_every_format() {
     // The YAML schema: WaitUntil needs its condition (so it cannot be written bare), has a
     // typed timeout with its default, and takes no children.
     let schema: serde_json::Value = serde_json::from_str(&nodes("yaml-schema")).unwrap();
-    let variants = schema["$defs"]["node"]["oneOf"].as_array().unwrap();
-    let bare = variants[0]["enum"].as_array().unwrap();
+    let bare = schema["$defs"]["node"]["then"]["enum"].as_array().unwrap();
     assert!(bare.contains(&"AlwaysSuccess".into()) && !bare.contains(&"WaitUntil".into()));
-    let wait = variants
-        .iter()
-        .find_map(|v| v["properties"].get("WaitUntil"))
-        .expect("a WaitUntil variant");
-    let bodies = wait["anyOf"].as_array().unwrap();
-    assert_eq!(bodies.len(), 1, "only the mapping form: {wait}");
-    assert_eq!(bodies[0]["required"], serde_json::json!(["condition"]));
-    let timeout = &bodies[0]["properties"]["timeout_msec"];
+    let wait = &schema["$defs"]["node.WaitUntil"];
+    assert_eq!(
+        schema["$defs"]["node"]["else"]["properties"]["WaitUntil"]["$ref"],
+        "#/$defs/node.WaitUntil"
+    );
+    assert_eq!(
+        wait["type"],
+        serde_json::json!(["object"]),
+        "only the mapping form: {wait}"
+    );
+    assert_eq!(wait["required"], serde_json::json!(["condition"]));
+    let timeout = &wait["properties"]["timeout_msec"];
     assert_eq!(timeout["default"], "0");
-    assert_eq!(timeout["type"], serde_json::json!(["number", "string"]));
-    assert!(bodies[0]["properties"].get("children").is_none());
+    assert_eq!(timeout["type"], serde_json::json!(["integer", "string"]));
+    assert!(wait["properties"].get("children").is_none());
 }
 
 #[test]
