@@ -218,7 +218,7 @@ pub struct ValidateArgs {
     /// alone exit 0.
     #[arg(long)]
     pub btcpp: bool,
-    /// Check the trees against a Groot2 palette (a file with a <TreeNodesModel>) instead of
+    /// Check the trees against a Groot2 palette (a file with a `<TreeNodesModel>`) instead of
     /// the registered skills and plugins: the engine's built-ins plus the palette's nodes.
     #[arg(long, value_name = "FILE.xml")]
     pub models: Option<PathBuf>,
