@@ -74,7 +74,7 @@ impl RunResult {
 
 /// Load the scenario and run; the report (`req.report`) and the trace (`req.trace`) are written
 /// whatever happens — unless they cannot be: output paths are checked before anything runs
-/// ([`check_outputs`]), and a refused one ends the run at once (exit 2) with nothing written.
+/// (`check_outputs`), and a refused one ends the run at once (exit 2) with nothing written.
 pub fn execute(req: &RunRequest) -> RunResult {
     if let Err(message) = check_outputs(req) {
         return RunResult::refused(&req.tree, Outcome::BadInput, message);

@@ -5,7 +5,7 @@
 //! it as a scenario file ([`world`]), runs it as its own `hoist run` process over `--jobs`
 //! threads ([`exec`]), and reads its report into a result ([`outcome`]). `--shard I/N` runs the
 //! worlds whose index is I modulo N and writes the partial result `shard.json`; `merge` puts
-//! shards together. An unsharded sweep is the one shard 0/1, so both end in [`write_results`]:
+//! shards together. An unsharded sweep is the one shard 0/1, so both end in `write_results`:
 //! `summary.json` and `summary.md` (success rate with its Wilson interval, outcome counts, the
 //! failure taxonomy, rope drops, invariant violations, clean failures, success per parameter —
 //! [`summary`]), `plots/success_<parameter>.svg`, `failures/<id>.yaml` (each failure's
