@@ -14,6 +14,7 @@ for t in $targets; do
     -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 \
     -artifact_prefix=artifacts/$t/ > "logs-$t.txt" 2>&1
   rc=$?
-  runs=$(grep -o "#[0-9]*" "logs-$t.txt" | tail -1 | tr -d '#')
+  # libFuzzer's last line: "Done N runs in S second(s)".
+  runs=$(grep -o "Done [0-9]* runs" "logs-$t.txt" | grep -o "[0-9]*" | tail -1)
   echo "$t: exit $rc, ${runs:-0} runs in $(( $(date +%s) - start )) s"
 done
