@@ -24,7 +24,8 @@ fn passing_tests_print_one_line_each_and_the_count() {
 
 #[test]
 fn a_failing_test_names_every_missed_expectation() {
-    let (code, out, _) = hoist(&["test", "tests/fixtures/scenarios"]);
+    // The fixture tree includes trees/, outside its own directory.
+    let (code, out, _) = hoist(&["test", "tests/fixtures/scenarios", "--allow-path", "trees"]);
     assert_eq!(code, 1, "{out}");
     let fail = out
         .lines()
