@@ -1,7 +1,8 @@
 //! What SwitchArm, Pull and Regrip share as behaviour-tree nodes: reading their common ports,
-//! planning on start, and remembering failures. Polling and halting are
-//! [`crate::support::moving`]'s.
+//! planning on start, remembering failures — the whole node, [`Lifting`], but for what each
+//! records ([`LiftingKind`]). Polling and halting are [`crate::support::moving`]'s.
 
+use std::marker::PhantomData;
 use std::sync::Arc;
 
 use hoist_engine::{NodeError, PortDef, PortError, TickCtx, TickResult};
@@ -12,6 +13,7 @@ use super::init_goal::InitGoalPairs;
 use super::memory::LiftMemory;
 use super::prediction::TiltPrediction;
 use crate::support::SkillContext;
+use crate::support::moving::MovingSkill;
 use crate::support::{ArmPort, Executor, Seeds, SkillError, lock_backend, measure};
 
 /// The ports every action node has besides its arm.
@@ -200,4 +202,69 @@ pub fn start_node(
         write_memory(t, memory)?;
         t.fail_with(e.to_string())
     })
+}
+
+/// What sets Pull, Regrip and SwitchArm apart: the port that names the arm, the mode the action
+/// is planned in, and what is recorded when it ends. The rest of the node is [`Lifting`]'s.
+pub trait LiftingKind: Send + 'static {
+    /// The node's ID, for messages.
+    const ID: &'static str;
+    /// The input port that names the arm.
+    const ARM_PORT: &'static str;
+    /// How the action is planned.
+    const MODE: Mode;
+
+    /// The action's motion ran to its end: record it (memory, skill log).
+    fn done(r: &mut Running, exec: &Executor);
+
+    /// The action stopped part-way (a failure with a motion under way, or a halt): record what
+    /// was done.
+    fn stopped(_r: &mut Running, _exec: &Executor) {}
+}
+
+/// A lifting action of kind `K` being carried out.
+pub struct Lifting<K>(Running, PhantomData<fn() -> K>);
+
+impl<K: LiftingKind> MovingSkill for Lifting<K> {
+    const ID: &'static str = K::ID;
+
+    fn start(
+        t: &mut TickCtx<'_>,
+        ctx: Arc<SkillContext>,
+        seeds: &mut Seeds,
+    ) -> Result<(Self, Executor), TickResult> {
+        start_node(t, ctx, seeds, K::ARM_PORT, K::MODE)
+            .map(|(r, exec)| (Lifting(r, PhantomData), exec))
+    }
+
+    fn context(&self) -> &SkillContext {
+        &self.0.ctx
+    }
+
+    fn next(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        done: Executor,
+    ) -> Result<Option<Executor>, SkillError> {
+        K::done(&mut self.0, &done);
+        write_memory(t, self.0.inputs.memory.take())
+            .map_err(|e| SkillError::Input(e.to_string()))?;
+        Ok(None)
+    }
+
+    fn failed(
+        &mut self,
+        t: &mut TickCtx<'_>,
+        exec: Option<&Executor>,
+        e: &SkillError,
+    ) -> Result<(), NodeError> {
+        if let Some(exec) = exec {
+            K::stopped(&mut self.0, exec);
+        }
+        write_memory(t, self.0.memory_after_failure(e))
+    }
+
+    fn halted(&mut self, exec: &Executor) {
+        K::stopped(&mut self.0, exec);
+    }
 }

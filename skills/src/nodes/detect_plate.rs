@@ -3,7 +3,7 @@
 use hoist_engine::{NodeStatus, PortDef, SyncAction, TickCtx, TickResult};
 
 use crate::perception::{PlateBox, PlateFitParams, Region, fit_plate};
-use crate::support::{Seeds, skill_context};
+use crate::support::{Seeds, camera_frame, skill_context};
 
 /// DetectPlate: takes a frame from the back end's depth camera, finds the plate's largest planar
 /// face by RANSAC and reads the tilt about the pivot edge from its normal, refined by fitting the
@@ -56,10 +56,7 @@ impl DetectPlate {
 impl SyncAction for DetectPlate {
     fn tick(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let ctx = skill_context(t)?;
-        let seed = self
-            .seeds
-            .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next_seed();
+        let seed = Seeds::next_for(&mut self.seeds, &ctx, t.path());
         let hint: Option<f64> = match t.get_input_opt::<f64>("tilt_deg") {
             Ok(h) => h,
             Err(hoist_engine::PortError::EntryNotSet { .. }) => None,
@@ -68,12 +65,9 @@ impl SyncAction for DetectPlate {
         let threshold: Option<f64> = t.get_input_opt("threshold_deg")?;
         let tolerance: f64 = t.get_input("tolerance_deg")?;
         let require: bool = t.get_input("require_reached")?;
-        let cloud = {
-            let mut b = crate::support::lock_backend(&ctx);
-            match b.point_cloud() {
-                Ok(c) => c,
-                Err(e) => return t.fail_with(format!("no camera frame: {e}")),
-            }
+        let cloud = match camera_frame(&ctx) {
+            Ok(c) => c,
+            Err(e) => return t.fail_with(e.to_string()),
         };
         let k = &ctx.plate;
         let m = &k.model;

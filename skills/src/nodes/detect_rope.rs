@@ -5,7 +5,7 @@ use hoist_engine::{
 };
 
 use crate::perception::{DetectedRope, RopeFitParams, fit_rope};
-use crate::support::{Seeds, skill_context};
+use crate::support::{Seeds, camera_frame, skill_context};
 
 impl CustomPortType for DetectedRope {
     const TYPE_NAME: &'static str = "hoist::DetectedRope";
@@ -50,17 +50,10 @@ impl DetectRope {
 impl SyncAction for DetectRope {
     fn tick(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let ctx = skill_context(t)?;
-        let seed = self
-            .seeds
-            .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next_seed();
+        let seed = Seeds::next_for(&mut self.seeds, &ctx, t.path());
         let element: f64 = t.get_input("element_mm")?;
         let noise: f64 = t.get_input("noise_mm")?;
-        let cloud = {
-            let mut b = crate::support::lock_backend(&ctx);
-            b.point_cloud()
-                .map_err(|e| NodeError::new(format!("no camera frame: {e}")))?
-        };
+        let cloud = camera_frame(&ctx).map_err(|e| NodeError::new(e.to_string()))?;
         let mut params = RopeFitParams::for_layout(ctx.robot.layout());
         params.element_length = element * 1e-3;
         params.noise_sigma = noise * 1e-3;

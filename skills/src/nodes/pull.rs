@@ -1,13 +1,13 @@
 //! Pull — one pulling action of an arm (paper §IV-C/D).
 
-use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
+use hoist_engine::PortDef;
 use nalgebra::Point3;
 
-use crate::lifting::running::{Running, common_ports, start_node, write_memory};
+use crate::lifting::running::{Lifting, LiftingKind, Running, common_ports};
 use crate::lifting::{Mode, PullStep};
 use crate::records::{PullKind, PullRecord};
-use crate::support::moving::{Moving, MovingSkill};
-use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_log};
+use crate::support::moving::Moving;
+use crate::support::{ArmPort, Executor, lock_log};
 
 /// Pull: pulls the rope with `arm` from the initial pulling pose to the goal of the first of
 /// `pairs` that plans, the pull shortened by `prediction` so the plate does not pass the
@@ -35,7 +35,7 @@ use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_lo
 /// ```xml
 /// <Pull arm="{arm}" pairs="{pairs}" prediction="{prediction}" memory="{memory}" hand_force_max_n="30"/>
 /// ```
-pub type Pull = Moving<PullAction>;
+pub type Pull = Moving<Lifting<PullAction>>;
 
 /// Pull's ports: the arm, then what every lifting action reads.
 pub fn ports() -> Vec<PortDef> {
@@ -44,8 +44,8 @@ pub fn ports() -> Vec<PortDef> {
     p
 }
 
-/// A pull being carried out.
-pub struct PullAction(Running);
+/// What makes a lifting action a pull: it records the rope it pulled.
+pub struct PullAction;
 
 /// The record of the pull `r` carried out (completely or not).
 fn record(r: &mut Running, exec: &Executor) -> Option<PullRecord> {
@@ -105,50 +105,17 @@ fn log_record(r: &mut Running, exec: &Executor) {
     }
 }
 
-impl MovingSkill for PullAction {
+impl LiftingKind for PullAction {
     const ID: &'static str = "Pull";
+    const ARM_PORT: &'static str = "arm";
+    const MODE: Mode = Mode::Pull;
 
-    fn start(
-        t: &mut TickCtx<'_>,
-        ctx: std::sync::Arc<SkillContext>,
-        seeds: &mut Seeds,
-    ) -> Result<(Self, Executor), TickResult> {
-        start_node(t, ctx, seeds, "arm", Mode::Pull).map(|(r, exec)| (PullAction(r), exec))
-    }
-
-    fn context(&self) -> &SkillContext {
-        &self.0.ctx
-    }
-
-    fn next(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        done: Executor,
-    ) -> Result<Option<Executor>, SkillError> {
-        let r = &mut self.0;
+    fn done(r: &mut Running, exec: &Executor) {
         // `record` adds the pull to the memory.
-        log_record(r, &done);
-        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
-        Ok(None)
+        log_record(r, exec);
     }
 
-    fn failed(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        exec: Option<&Executor>,
-        e: &SkillError,
-    ) -> Result<(), NodeError> {
-        let r = &mut self.0;
-        if let Some(exec) = exec {
-            log_record(r, exec);
-        }
-        write_memory(t, r.memory_after_failure(e))
-    }
-
-    fn halted(&mut self, exec: &Executor) {
-        let r = &mut self.0;
-        if let Some(rec) = record(r, exec) {
-            lock_log(&r.ctx).pulls.push(rec);
-        }
+    fn stopped(r: &mut Running, exec: &Executor) {
+        log_record(r, exec);
     }
 }

@@ -1,12 +1,12 @@
 //! Regrip — take hold of the rope at the initial pulling pose without pulling (paper §IV-D).
 
-use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
+use hoist_engine::PortDef;
 
 use crate::lifting::Mode;
-use crate::lifting::running::{Running, common_ports, start_node, write_memory};
+use crate::lifting::running::{Lifting, LiftingKind, Running, common_ports};
 use crate::records::{PullKind, PullRecord};
-use crate::support::moving::{Moving, MovingSkill};
-use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_log};
+use crate::support::moving::Moving;
+use crate::support::{ArmPort, Executor, lock_log};
 
 /// Regrip: when no init-goal pair works, `arm` opens, moves to the initial pulling pose of
 /// `pairs` (RRT-Connect to a pre-grasp pose, then straight onto the rope) and closes; it does not
@@ -29,7 +29,7 @@ use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError, lock_lo
 /// ```xml
 /// <Regrip arm="{arm}" pairs="{pairs}" memory="{memory}"/>
 /// ```
-pub type Regrip = Moving<RegripAction>;
+pub type Regrip = Moving<Lifting<RegripAction>>;
 
 /// Regrip's ports: the arm, then what every lifting action reads.
 pub fn ports() -> Vec<PortDef> {
@@ -38,30 +38,15 @@ pub fn ports() -> Vec<PortDef> {
     p
 }
 
-/// A regrip being carried out.
-pub struct RegripAction(Running);
+/// What makes a lifting action a regrip: it records a grasp without a pull.
+pub struct RegripAction;
 
-impl MovingSkill for RegripAction {
+impl LiftingKind for RegripAction {
     const ID: &'static str = "Regrip";
+    const ARM_PORT: &'static str = "arm";
+    const MODE: Mode = Mode::Regrip;
 
-    fn start(
-        t: &mut TickCtx<'_>,
-        ctx: std::sync::Arc<SkillContext>,
-        seeds: &mut Seeds,
-    ) -> Result<(Self, Executor), TickResult> {
-        start_node(t, ctx, seeds, "arm", Mode::Regrip).map(|(r, exec)| (RegripAction(r), exec))
-    }
-
-    fn context(&self) -> &SkillContext {
-        &self.0.ctx
-    }
-
-    fn next(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        done: Executor,
-    ) -> Result<Option<Executor>, SkillError> {
-        let r = &mut self.0;
+    fn done(r: &mut Running, exec: &Executor) {
         let pairs = &r.inputs.pairs;
         let c = pairs.init.center();
         let mut planning = pairs.planning_s;
@@ -70,7 +55,7 @@ impl MovingSkill for RegripAction {
             arm: r.arm,
             kind: PullKind::Regrip,
             distance_mm: 0.0,
-            force_n: done.max_force_n[r.arm.index()],
+            force_n: exec.max_force_n[r.arm.index()],
             tilt_before_deg: pairs.tilt_deg,
             tilt_after_deg: None,
             predicted_tilt_deg: None,
@@ -82,16 +67,5 @@ impl MovingSkill for RegripAction {
             moved_other_arm: false,
         };
         lock_log(&r.ctx).pulls.push(rec);
-        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
-        Ok(None)
-    }
-
-    fn failed(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        _exec: Option<&Executor>,
-        e: &SkillError,
-    ) -> Result<(), NodeError> {
-        write_memory(t, self.0.memory_after_failure(e))
     }
 }

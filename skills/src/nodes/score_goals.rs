@@ -68,10 +68,7 @@ impl ScoreGoals {
 impl SyncAction for ScoreGoals {
     fn tick(&mut self, t: &mut TickCtx<'_>) -> TickResult {
         let ctx = skill_context(t)?;
-        let seed = self
-            .seeds
-            .get_or_insert_with(|| Seeds::new(&ctx, t.path()))
-            .next_seed();
+        let seed = Seeds::next_for(&mut self.seeds, &ctx, t.path());
         let arm: ArmId = t.get_input::<ArmPort>("arm")?.0;
         let rope = t.get_input_arc::<DetectedRope>("rope")?;
         let tilt_deg: f64 = t.get_input("tilt_deg")?;

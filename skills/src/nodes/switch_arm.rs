@@ -1,11 +1,11 @@
 //! SwitchArm — hand the rope over to an arm, at its initial pulling pose.
 
-use hoist_engine::{NodeError, PortDef, TickCtx, TickResult};
+use hoist_engine::PortDef;
 
 use crate::lifting::Mode;
-use crate::lifting::running::{Running, common_ports, start_node, write_memory};
-use crate::support::moving::{Moving, MovingSkill};
-use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError};
+use crate::lifting::running::{Lifting, LiftingKind, Running, common_ports};
+use crate::support::moving::Moving;
+use crate::support::{ArmPort, Executor};
 
 /// SwitchArm: makes `to` the only arm holding the rope, at the initial pulling pose of the first
 /// of `pairs` whose approach and pull both plan (the pull shortened by `prediction`). The hand
@@ -26,7 +26,7 @@ use crate::support::{ArmPort, Executor, Seeds, SkillContext, SkillError};
 /// ```xml
 /// <SwitchArm to="{arm}" pairs="{pairs}" prediction="{prediction}" memory="{memory}"/>
 /// ```
-pub type SwitchArm = Moving<SwitchAction>;
+pub type SwitchArm = Moving<Lifting<SwitchAction>>;
 
 /// SwitchArm's ports: the arm, then what every lifting action reads.
 pub fn ports() -> Vec<PortDef> {
@@ -36,46 +36,19 @@ pub fn ports() -> Vec<PortDef> {
     p
 }
 
-/// A hand-over being carried out.
-pub struct SwitchAction(Running);
+/// What makes a lifting action a hand-over: its planning counts toward the arm's next pull.
+pub struct SwitchAction;
 
-impl MovingSkill for SwitchAction {
+impl LiftingKind for SwitchAction {
     const ID: &'static str = "SwitchArm";
+    const ARM_PORT: &'static str = "to";
+    const MODE: Mode = Mode::HandOver;
 
-    fn start(
-        t: &mut TickCtx<'_>,
-        ctx: std::sync::Arc<SkillContext>,
-        seeds: &mut Seeds,
-    ) -> Result<(Self, Executor), TickResult> {
-        start_node(t, ctx, seeds, "to", Mode::HandOver).map(|(r, exec)| (SwitchAction(r), exec))
-    }
-
-    fn context(&self) -> &SkillContext {
-        &self.0.ctx
-    }
-
-    fn next(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        done: Executor,
-    ) -> Result<Option<Executor>, SkillError> {
-        let r = &mut self.0;
-        let _ = done;
+    fn done(r: &mut Running, _exec: &Executor) {
         if let Some(mem) = r.inputs.memory.as_mut() {
             let p = &mut mem.prepared[r.arm.index()];
             p.add(&r.inputs.pairs.planning_s);
             p.motion += r.plan.motion_s;
         }
-        write_memory(t, r.inputs.memory.take()).map_err(|e| SkillError::Input(e.to_string()))?;
-        Ok(None)
-    }
-
-    fn failed(
-        &mut self,
-        t: &mut TickCtx<'_>,
-        _exec: Option<&Executor>,
-        e: &SkillError,
-    ) -> Result<(), NodeError> {
-        write_memory(t, self.0.memory_after_failure(e))
     }
 }

@@ -61,15 +61,6 @@ impl<G: JointGoal> MovingSkill for JointMotion<G> {
     ) -> Result<Option<Executor>, SkillError> {
         Ok(None)
     }
-
-    fn failed(
-        &mut self,
-        _t: &mut TickCtx<'_>,
-        _exec: Option<&Executor>,
-        _e: &SkillError,
-    ) -> Result<(), NodeError> {
-        Ok(())
-    }
 }
 
 /// Plan from where the arm is to the goal: the executor with the motion, `None` when the arm

@@ -48,6 +48,11 @@ pub fn lock_backend(ctx: &SkillContext) -> MutexGuard<'_, dyn Backend + 'static>
     ctx.backend.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// A frame of the camera, as [`SkillError::Camera`] when there is none.
+pub fn camera_frame(ctx: &SkillContext) -> Result<hoist_robot::PointCloud, SkillError> {
+    lock_backend(ctx).point_cloud().map_err(SkillError::Camera)
+}
+
 /// The skill log, locked (a poisoned lock is taken over as [`lock_backend`] does: the records
 /// written so far are still right).
 pub fn lock_log(ctx: &SkillContext) -> MutexGuard<'_, SkillLog> {

@@ -32,13 +32,16 @@ pub trait MovingSkill: Sized + Send + 'static {
     -> Result<Option<Executor>, SkillError>;
 
     /// A phase failed or could not be planned; the executor has stopped its arms. Write what was
-    /// done (records, outputs); the node then fails with `e` as its reason.
+    /// done (records, outputs); the node then fails with `e` as its reason. The default writes
+    /// nothing (a skill with no records).
     fn failed(
         &mut self,
-        t: &mut TickCtx<'_>,
-        exec: Option<&Executor>,
-        e: &SkillError,
-    ) -> Result<(), NodeError>;
+        _t: &mut TickCtx<'_>,
+        _exec: Option<&Executor>,
+        _e: &SkillError,
+    ) -> Result<(), NodeError> {
+        Ok(())
+    }
 
     /// The node was halted while moving; the executor has stopped its arms.
     fn halted(&mut self, _exec: &Executor) {}

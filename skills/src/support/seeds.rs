@@ -24,6 +24,13 @@ impl Seeds {
         }
     }
 
+    /// The next seed of the node at `path`, its stream started on first use (`slot` is the
+    /// node's own).
+    pub fn next_for(slot: &mut Option<Seeds>, ctx: &SkillContext, path: &str) -> u64 {
+        slot.get_or_insert_with(|| Seeds::new(ctx, path))
+            .next_seed()
+    }
+
     pub fn next_seed(&mut self) -> u64 {
         self.calls += 1;
         self.base
