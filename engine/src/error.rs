@@ -138,6 +138,20 @@ pub struct Diagnostic {
     pub problem: Problem,
 }
 
+impl Diagnostic {
+    /// A problem at `pos` of `file`, in no particular node.
+    pub fn at(file: &std::path::Path, pos: Pos, problem: Problem) -> Diagnostic {
+        Diagnostic {
+            location: Location {
+                file: file.to_path_buf(),
+                pos,
+            },
+            node_path: None,
+            problem,
+        }
+    }
+}
+
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}: {}", self.location, self.problem)?;

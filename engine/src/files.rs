@@ -3,8 +3,8 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-use crate::document::{Document, Format, diag};
-use crate::error::{Diagnostics, Problem};
+use crate::document::{Document, Format};
+use crate::error::{Diagnostic, Diagnostics, Problem};
 
 /// The top file and its includes (depth-first, each file once).
 #[derive(Clone, Debug)]
@@ -75,7 +75,7 @@ impl TreeFiles {
         for inc in includes {
             let path = base.join(&inc.path);
             let include_error = |reason: String| {
-                diag(
+                Diagnostic::at(
                     &file,
                     inc.pos,
                     Problem::Include {

@@ -17,7 +17,7 @@ use crate::status::NodeStatus;
 
 /// Called by the tree it is set on, always from the tick thread.
 pub trait Inspector: Send {
-    /// Before and after every root tick, and when the host calls [`Tree::inspect`] (between
+    /// Before and after every root tick, and when the host calls [`Tree::inspect`](crate::Tree::inspect) (between
     /// ticks, or while the tree is not ticked): read what it needs from `tree`, change which
     /// nodes are hooked. Should return at once when nothing was asked for.
     fn poll(&mut self, tree: &TreeView<'_>, hooks: &mut Hooks);

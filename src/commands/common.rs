@@ -77,3 +77,13 @@ pub fn print_diagnostics(d: &Diagnostics) {
     let n = d.len();
     eprintln!("{n} problem{}", if n == 1 { "" } else { "s" });
 }
+
+/// The `--jobs` value: as given, else the number of cores; 0 is a problem (`None`).
+pub fn jobs(flag: Option<usize>) -> Option<usize> {
+    let n = flag.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    (n > 0).then_some(n)
+}

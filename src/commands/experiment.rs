@@ -53,14 +53,10 @@ pub fn config(a: &PaperArgs) -> Result<PaperConfig, Vec<String>> {
             problems.push(format!("{flag} must be at least 1"));
         }
     }
-    let jobs = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
-    if jobs == 0 {
+    let jobs = super::common::jobs(a.jobs).unwrap_or_else(|| {
         problems.push("--jobs must be at least 1".into());
-    }
+        0
+    });
     let mut plates = Vec::new();
     for p in &a.plates {
         match plate(p) {

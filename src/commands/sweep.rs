@@ -49,14 +49,10 @@ pub fn config(a: &SweepArgs) -> Result<SweepConfig, Vec<String>> {
     if a.n == 0 {
         problems.push("--n must be at least 1".into());
     }
-    let jobs = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
-    if jobs == 0 {
+    let jobs = super::common::jobs(a.jobs).unwrap_or_else(|| {
         problems.push("--jobs must be at least 1".into());
-    }
+        0
+    });
     if a.timeout_s == 0 {
         problems.push("--timeout-s must be at least 1".into());
     }

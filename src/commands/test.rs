@@ -217,15 +217,10 @@ pub fn run(args: &TestArgs) -> Outcome {
             return Outcome::BadInput;
         }
     };
-    let jobs = args.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
-    if jobs == 0 {
+    let Some(jobs) = super::common::jobs(args.jobs) else {
         eprintln!("error: --jobs must be at least 1");
         return Outcome::BadInput;
-    }
+    };
     // With a document on stdout, the progress lines go to stderr.
     let text = args.format == ReportFormat::Text;
     let each = |r: &TestResult| {

@@ -36,17 +36,6 @@ pub(super) struct Place<'p> {
     pub depth: usize,
 }
 
-pub(super) fn diag_at(file: &std::path::Path, pos: Pos, problem: Problem) -> Diagnostic {
-    Diagnostic {
-        location: Location {
-            file: file.to_path_buf(),
-            pos,
-        },
-        node_path: None,
-        problem,
-    }
-}
-
 /// One build: the files' index, the tree being built, and the problems found so far.
 pub(super) struct Build<'a> {
     pub reg: &'a Registry,
@@ -154,7 +143,7 @@ impl<'a> Build<'a> {
             return Some(id.to_string());
         }
         let top = self.files.top();
-        self.diags.push(diag_at(
+        self.diags.push(Diagnostic::at(
             &top.file,
             Pos::new(1, 1),
             Problem::UnknownSubtree {

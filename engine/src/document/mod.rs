@@ -11,7 +11,7 @@ mod yaml_write;
 
 use std::path::{Path, PathBuf};
 
-use crate::error::{Diagnostic, Location, Pos, Problem};
+use crate::error::{Diagnostic, Pos, Problem};
 
 pub use xml_read::parse_xml;
 pub use xml_write::to_xml;
@@ -28,14 +28,7 @@ pub const MAX_FILE_BYTES: u64 = 8 << 20;
 /// and column.
 pub fn read_text(path: &Path) -> Result<String, Diagnostic> {
     use std::io::Read;
-    let fail = |pos: Pos, reason: String| Diagnostic {
-        location: Location {
-            file: path.to_path_buf(),
-            pos,
-        },
-        node_path: None,
-        problem: Problem::Unreadable { reason },
-    };
+    let fail = |pos: Pos, reason: String| Diagnostic::at(path, pos, Problem::Unreadable { reason });
     let meta = std::fs::metadata(path).map_err(|e| fail(Pos::new(1, 1), e.to_string()))?;
     if !meta.is_file() {
         let what = if meta.is_dir() {
@@ -67,11 +60,31 @@ pub fn read_text(path: &Path) -> Result<String, Diagnostic> {
         let start = good.iter().rposition(|b| *b == b'\n').map_or(0, |i| i + 1);
         let col = 1 + String::from_utf8_lossy(&good[start..]).chars().count();
         let n = |x: usize| u32::try_from(x).unwrap_or(u32::MAX);
-        Diagnostic {
-            problem: Problem::NotUtf8,
-            ..fail(Pos::new(n(line), n(col)), String::new())
-        }
+        Diagnostic::at(path, Pos::new(n(line), n(col)), Problem::NotUtf8)
     })
+}
+
+/// Standard input as the text of a tree file, within [`read_text`]'s size limit.
+fn read_stdin() -> Result<String, Diagnostic> {
+    use std::io::Read;
+    let fail = |reason: String| {
+        Diagnostic::at(
+            Path::new(STDIN_NAME),
+            Pos::new(1, 1),
+            Problem::Unreadable { reason },
+        )
+    };
+    let mut text = String::new();
+    std::io::stdin()
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| fail(e.to_string()))?;
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Err(fail(format!(
+            "larger than the {MAX_FILE_BYTES} bytes a tree file may have"
+        )));
+    }
+    Ok(text)
 }
 
 /// The two spellings of a tree file.
@@ -230,37 +243,14 @@ impl Document {
     /// non-blank character is `<` and YAML otherwise, its includes relative to the current
     /// directory.
     pub fn read(path: &Path) -> Result<Document, Diagnostic> {
-        let unreadable = |file: &Path, e: std::io::Error| Diagnostic {
-            location: Location {
-                file: file.to_path_buf(),
-                pos: Pos::new(1, 1),
-            },
-            node_path: None,
-            problem: Problem::Unreadable {
-                reason: e.to_string(),
-            },
-        };
         if path == Path::new("-") {
             let name = Path::new(STDIN_NAME);
-            let mut text = String::new();
-            std::io::Read::read_to_string(
-                &mut std::io::Read::take(std::io::stdin(), MAX_FILE_BYTES + 1),
-                &mut text,
-            )
-            .map_err(|e| unreadable(name, e))?;
+            let text = read_stdin()?;
             let format = if text.trim_start().starts_with('<') {
                 Format::Xml
             } else {
                 Format::Yaml
             };
-            if text.len() as u64 > MAX_FILE_BYTES {
-                return Err(unreadable(
-                    name,
-                    std::io::Error::other(format!(
-                        "larger than the {MAX_FILE_BYTES} bytes a tree file may have"
-                    )),
-                ));
-            }
             return Document::parse(&text, name, format);
         }
         let text = read_text(path)?;
@@ -299,16 +289,5 @@ impl Document {
                 .iter()
                 .zip(&other.models)
                 .all(|(a, b)| a.kind == b.kind && a.id == b.id && a.ports == b.ports)
-    }
-}
-
-pub(crate) fn diag(file: &Path, pos: Pos, problem: Problem) -> Diagnostic {
-    Diagnostic {
-        location: Location {
-            file: file.to_path_buf(),
-            pos,
-        },
-        node_path: None,
-        problem,
     }
 }

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use super::{Attr, Document, Element, Format, Include, ModelDef, ModelPort, TreeDef, diag};
+use super::{Attr, Document, Element, Format, Include, ModelDef, ModelPort, TreeDef};
 use crate::error::{Diagnostic, Pos, Problem};
 
 /// Parse BT.CPP XML. Fails on malformed XML or a file that is not shaped like a tree file.
@@ -15,7 +15,7 @@ pub fn parse_xml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
     };
     let xml = roxmltree::Document::parse_with_options(text, opts).map_err(|e| {
         let p = e.pos();
-        diag(
+        Diagnostic::at(
             file,
             Pos::new(p.row, p.col),
             Problem::MalformedXml {
@@ -33,8 +33,9 @@ pub fn parse_xml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
         let col = text.get(start..offset).map_or(1, |t| t.chars().count() + 1);
         Pos::new(line as u32, col as u32)
     };
-    let bad =
-        |offset: usize, reason: String| diag(file, pos(offset), Problem::BadStructure { reason });
+    let bad = |offset: usize, reason: String| {
+        Diagnostic::at(file, pos(offset), Problem::BadStructure { reason })
+    };
 
     let root = xml.root_element();
     if root.tag_name().name() != "root" {

@@ -24,7 +24,7 @@ use std::path::Path;
 use saphyr::{LoadableYamlNode, MarkedYaml, YamlData, YamlLoader};
 use saphyr_parser::Parser;
 
-use super::{Attr, Document, Element, Format, Include, ModelDef, ModelPort, TreeDef, diag};
+use super::{Attr, Document, Element, Format, Include, ModelDef, ModelPort, TreeDef};
 use crate::error::{Diagnostic, Pos, Problem};
 
 type Node<'a> = MarkedYaml<'a>;
@@ -39,7 +39,7 @@ struct Reader<'f> {
 
 impl Reader<'_> {
     fn bad(&self, n: &Node, reason: impl Into<String>) -> Diagnostic {
-        diag(
+        Diagnostic::at(
             self.file,
             pos_of(n),
             Problem::BadStructure {
@@ -225,7 +225,7 @@ fn check_nesting(text: &str, file: &Path) -> Result<(), Diagnostic> {
     const MAX_INDENT: usize = 600;
     const MAX_FLOW: usize = 200;
     let too_deep = |line: usize, col: usize| {
-        diag(
+        Diagnostic::at(
             file,
             Pos::new(line as u32, col as u32),
             Problem::BadStructure {
@@ -272,7 +272,7 @@ pub fn parse_yaml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
         .or_else(|| loader.error().cloned());
     if let Some(e) = scan {
         let m = e.marker();
-        return Err(diag(
+        return Err(Diagnostic::at(
             file,
             Pos::new(m.line() as u32, m.col() as u32 + 1),
             Problem::MalformedYaml {
@@ -284,7 +284,7 @@ pub fn parse_yaml(text: &str, file: &Path) -> Result<Document, Diagnostic> {
     let r = Reader { file };
     let mut doc = Document::empty(file, Format::Yaml);
     let Some(top) = docs.first() else {
-        return Err(diag(
+        return Err(Diagnostic::at(
             file,
             Pos::new(1, 1),
             Problem::BadStructure {

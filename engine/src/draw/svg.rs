@@ -6,6 +6,7 @@
 use std::fmt::Write;
 
 use super::Drawing;
+use crate::models::esc;
 use crate::node_kind::NodeKind;
 
 /// How to draw.
@@ -21,13 +22,6 @@ const PAD: f64 = 8.0;
 const H_GAP: f64 = 14.0;
 const V_GAP: f64 = 36.0;
 const TITLE_H: f64 = 26.0;
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
 
 fn kind_class(k: NodeKind) -> &'static str {
     match k {

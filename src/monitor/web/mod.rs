@@ -3,7 +3,7 @@
 //! blackboard, plots of the plate's tilt and the hand and push forces, the run's log lines.
 //!
 //! The run loop hands [`WebMonitor`] the tree after every tick; it keeps what the page needs in
-//! a [`feed::Feed`] (the tree's state only while a page is connected, at most every 50 ms of wall
+//! a `Feed` (the tree's state only while a page is connected, at most every 50 ms of wall
 //! time) and a small HTTP server streams it as server-sent events. The page's files are
 //! embedded in the binary.
 
