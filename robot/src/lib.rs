@@ -52,6 +52,6 @@ pub use layout::Layout;
 pub use model::{ArmModel, CollisionShape, LinkPoses, Primitive, RobotModel};
 pub use robot::Robot;
 pub use rope::{RopeElement, RopeModel, element_frame};
-pub use rrt_connect::{RrtConfig, rrt_connect};
+pub use rrt_connect::{RrtConfig, rrt_connect, rrt_connect_to_set};
 pub use straight_line::{LineConfig, LinePlan, straight_line};
 pub use time_param::time_parameterize;

@@ -65,29 +65,75 @@ pub fn rrt_connect(
     goal: &Joints,
     config: &RrtConfig,
 ) -> Result<Vec<Joints>, PlanError> {
-    for (which, q) in [("start", start), ("goal", goal)] {
-        if !within_limits(q, 1e-9) || q.iter().any(|v| !v.is_finite()) {
-            return Err(PlanError::OutsideLimits { which, q: *q });
-        }
+    rrt_connect_to_set(scene, arm, start, std::slice::from_ref(goal), config).map(|(p, _)| p)
+}
+
+/// [`rrt_connect`] to the nearest reachable of several goals (a goal *set*: e.g. every IK branch
+/// of every pose that would do): the goal tree grows from all of them at once, so one search
+/// finds whichever is connected to the start, instead of one budget spent per goal. Returns the
+/// path and the index of the goal it ends at. Goals outside the limits or in collision are
+/// skipped; if every goal is, the first one's reason is the error.
+pub fn rrt_connect_to_set(
+    scene: &PlanningScene,
+    arm: ArmId,
+    start: &Joints,
+    goals: &[Joints],
+    config: &RrtConfig,
+) -> Result<(Vec<Joints>, usize), PlanError> {
+    if !within_limits(start, 1e-9) || start.iter().any(|v| !v.is_finite()) {
+        return Err(PlanError::OutsideLimits {
+            which: "start",
+            q: *start,
+        });
     }
     scene
         .check(arm, start)
         .map_err(PlanError::StartInCollision)?;
-    scene.check(arm, goal).map_err(PlanError::GoalInCollision)?;
+    let mut first_err = None;
+    let mut valid = Vec::new();
+    for (k, goal) in goals.iter().enumerate() {
+        let err = if !within_limits(goal, 1e-9) || goal.iter().any(|v| !v.is_finite()) {
+            Some(PlanError::OutsideLimits {
+                which: "goal",
+                q: *goal,
+            })
+        } else {
+            scene.check(arm, goal).err().map(PlanError::GoalInCollision)
+        };
+        match err {
+            Some(e) => {
+                first_err.get_or_insert(e);
+            }
+            None => valid.push(k),
+        }
+    }
+    if valid.is_empty() {
+        return Err(first_err.unwrap_or(PlanError::InvalidInput("no goal given".into())));
+    }
     let checker = EdgeChecker::new(scene, arm, config.edge_resolution_m);
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
-    if checker.free(start, goal) {
-        return Ok(vec![*start, *goal]);
+    for &k in &valid {
+        if checker.free(start, &goals[k]) {
+            return Ok((vec![*start, goals[k]], k));
+        }
     }
     let bounds: [[f64; 2]; 6] = std::array::from_fn(|j| {
         let [lo, hi] = JOINT_LIMITS[j];
+        let (mut a, mut b) = (start[j], start[j]);
+        for &k in &valid {
+            a = a.min(goals[k][j]);
+            b = b.max(goals[k][j]);
+        }
         [
-            (start[j].min(goal[j]) - config.sample_margin_rad).max(lo),
-            (start[j].max(goal[j]) + config.sample_margin_rad).min(hi),
+            (a - config.sample_margin_rad).max(lo),
+            (b + config.sample_margin_rad).min(hi),
         ]
     });
     let began = Instant::now();
-    let mut trees = [Tree::new(*start), Tree::new(*goal)];
+    let mut trees = [
+        Tree::new(*start),
+        Tree::forest(valid.iter().map(|&k| goals[k])),
+    ];
     let mut a = 0; // the tree being extended toward the sample
     for iteration in 0..config.max_iterations {
         if let Some(limit) = config.time_limit_s
@@ -108,8 +154,11 @@ pub fn rrt_connect(
                 };
                 let mut path = trees[0].path_to_root(from_start);
                 path.reverse();
-                path.extend(trees[1].path_to_root(from_goal).into_iter().skip(1));
-                return Ok(shortcut(path, &checker, config.shortcut_attempts, &mut rng));
+                let to_goal = trees[1].path_to_root(from_goal);
+                let root = trees[1].root_of(from_goal);
+                path.extend(to_goal.into_iter().skip(1));
+                let path = shortcut(path, &checker, config.shortcut_attempts, &mut rng);
+                return Ok((path, valid[root]));
             }
         }
         a = b;
@@ -210,6 +259,7 @@ const FINE: f64 = 8.0;
 
 struct Node {
     q: Joints,
+    /// A root is its own parent.
     parent: usize,
 }
 
@@ -219,9 +269,26 @@ struct Tree {
 
 impl Tree {
     fn new(root: Joints) -> Tree {
+        Tree::forest([root])
+    }
+
+    /// A tree of several roots (the goal set); root `k` is node `k`.
+    fn forest(roots: impl IntoIterator<Item = Joints>) -> Tree {
         Tree {
-            nodes: vec![Node { q: root, parent: 0 }],
+            nodes: roots
+                .into_iter()
+                .enumerate()
+                .map(|(k, q)| Node { q, parent: k })
+                .collect(),
         }
+    }
+
+    /// The root node `i` hangs from.
+    fn root_of(&self, mut i: usize) -> usize {
+        while self.nodes[i].parent != i {
+            i = self.nodes[i].parent;
+        }
+        i
     }
 
     fn nearest(&self, q: &Joints) -> usize {
@@ -269,7 +336,7 @@ impl Tree {
 
     fn path_to_root(&self, mut i: usize) -> Vec<Joints> {
         let mut path = vec![self.nodes[i].q];
-        while i != 0 {
+        while self.nodes[i].parent != i {
             i = self.nodes[i].parent;
             path.push(self.nodes[i].q);
         }

@@ -176,6 +176,36 @@ fn rrt_connect_solves_every_transfer_problem_on_every_seed() {
     );
 }
 
+/// A goal set: the search ends at one of its goals, the path is free, and a goal in collision
+/// among them is skipped rather than failing the search; with only such goals it fails.
+#[test]
+fn rrt_connect_to_a_goal_set_reaches_one_of_its_free_goals() {
+    let problems = problems();
+    let mut scene = PlanningScene::new(robot());
+    let (name, arm, _, _, start, goal) = problems
+        .iter()
+        .find(|p| !p.2 && !p.3)
+        .expect("a problem without plate or wall");
+    // A configuration with the forearm in the table: the shoulder lift pointing down.
+    let buried: Joints = [0.0, 1.2, 0.0, 0.0, 0.0, 0.0];
+    assert!(
+        scene.check(*arm, &buried).is_err(),
+        "{name}: not in collision"
+    );
+    let goals = [buried, *goal, *start];
+    let cfg = RrtConfig::default();
+    let (path, k) = hoist_robot::rrt_connect_to_set(&scene, *arm, start, &goals[..2], &cfg)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert_eq!(k, 1);
+    assert_eq!(path.last(), Some(goal));
+    assert_path_free(&scene, *arm, &path);
+    // The start itself among the goals: reached without a tree.
+    let (path, k) = hoist_robot::rrt_connect_to_set(&scene, *arm, start, &goals, &cfg).unwrap();
+    assert!(k == 1 || k == 2, "{k}");
+    assert_eq!(path.last(), Some(&goals[k]));
+    assert!(hoist_robot::rrt_connect_to_set(&scene, *arm, start, &goals[..1], &cfg).is_err());
+}
+
 /// An arm that starts (or ends) 3 mm from an obstacle — as one does just after backing off a
 /// rope or a plate — still gets out: the edges next to it are certified at a finer resolution
 /// instead of asking 10 mm of clearance of every interior sample (which trapped such starts).

@@ -71,6 +71,7 @@ fn sequence_dp(c: &mut Criterion) {
         positions: &positions,
         max_step: Some(0.03),
         max_turn: Some(20f64.to_radians()),
+        lift_off: &[],
     };
     c.bench_function("tumble/sequence_dp_11x40", |b| {
         b.iter(|| black_box(problem.solve().unwrap()))

@@ -156,7 +156,7 @@ impl Run {
         let holder_q = m.q[self.holder.index()];
         let (mut rope, short) = holder_reach(&sc, self.holder, &holder_q, &guide, &full.profile);
         let stop = need.stop_within(&rope);
-        let whole = full.plan.clone();
+        let whole = full.whole.clone();
         let PlannedPush {
             plan,
             push,

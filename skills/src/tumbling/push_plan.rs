@@ -4,7 +4,7 @@
 //! the fingertip's approach to the first pushing point ([`plan_approach`]).
 
 use hoist_robot::{
-    ArmId, JointTrajectory, Joints, PlanError, PlanningScene, RrtConfig, rrt_connect,
+    ArmId, JointTrajectory, Joints, PlanError, PlanningScene, RrtConfig, rrt_connect_to_set,
     time_parameterize,
 };
 use nalgebra::{Translation3, Vector3};
@@ -21,7 +21,9 @@ const PUSH_OFFSETS: [f64; 3] = [0.0, 0.06, 0.10];
 /// The fingertip starts this far back from the first pushing point (m), the first that plans.
 const PRE_PUSH_M: [f64; 4] = [0.06, 0.045, 0.03, 0.02];
 /// Poses behind the first pushing point the approach is planned to, at most.
-const MAX_APPROACHES: usize = 4;
+const MAX_APPROACHES: usize = 8;
+/// The approach search's iteration budget over all its goals.
+const APPROACH_ITERATIONS: usize = 20_000;
 
 /// The push from the measured state, with the pusher's reach checked against the holder
 /// where it is: the plan, the pusher's samples and trajectory (slowed where a joint needs
@@ -37,8 +39,10 @@ pub fn plan_push(
     let k = &ctx.plate;
     let site = TumbleSite::new(k.pivot_mid, k.toward_hook, ctx.robot.layout().pulley_pin)?;
     let mut planner = TumblePlanner::new(settings.clone())?;
-    // In the plane through the plate's middle if the arm reaches it, else nearer the robot.
+    // In the plane through the plate's middle if the arm reaches it, else nearer the robot; a
+    // plane where the push is continuous before one where the fingertip must lift off.
     let mut attempt = None;
+    let mut lifting_off = None;
     let clock = std::time::Instant::now();
     for along in PUSH_OFFSETS {
         let mut reach = PushReach::new(sc.clone(), pusher, k.clone(), m.q[pusher.index()]);
@@ -46,10 +50,18 @@ pub fn plan_push(
         let result = planner.plan_checked(&k.model, &site, start_tilt, |c| reach.check(c));
         match result {
             // A push the arm cannot follow in time (near a singularity) tries the next plane.
-            Ok(plan) => match reach.push_samples(&plan).and_then(|push| slowed(&push)) {
-                Ok((slow, push, traj)) => {
-                    attempt = Some(Ok((plan, slow, push, traj)));
+            // A plan that lifts the fingertip off is pushed up to there; the rest is planned
+            // again from the tilt measured then.
+            Ok(whole) => match reach
+                .push_samples(&whole.until_lift_off())
+                .and_then(|push| slowed(&push))
+            {
+                Ok((slow, push, traj)) if whole.lift_offs.is_empty() => {
+                    attempt = Some(Ok((whole, slow, push, traj)));
                     break;
+                }
+                Ok(pushed) => {
+                    lifting_off.get_or_insert((whole, pushed));
                 }
                 Err(e) => attempt = Some(Err(e.during("the push"))),
             },
@@ -62,14 +74,21 @@ pub fn plan_push(
             }
         }
     }
-    let (mut plan, slow, push, push_traj) = attempt.expect("at least one offset")?;
+    if !matches!(attempt, Some(Ok(_)))
+        && let Some((whole, (slow, push, traj))) = lifting_off
+    {
+        attempt = Some(Ok((whole, slow, push, traj)));
+    }
+    let (mut whole, slow, push, push_traj) = attempt.expect("at least one offset")?;
     // Every attempt counts: force problems, sequences and the lazy kinematic checks.
-    plan.planning_s = clock.elapsed().as_secs_f64();
+    whole.planning_s = clock.elapsed().as_secs_f64();
+    let plan = whole.until_lift_off();
     let falls = f64::from(ctx.robot.layout().falls);
     let mut profile = rope_profile(&plan, falls, LOOSEN_M);
     profile.iter_mut().for_each(|p| p.0 *= slow);
     Ok(PlannedPush {
         plan,
+        whole,
         slow,
         push,
         push_traj,
@@ -124,32 +143,24 @@ pub fn plan_approach(
             what: "a pose behind the first pushing point",
         });
     }
-    // RRT-Connect to the first pose behind the face it reaches, the nearest first.
-    let mut found = None;
-    let mut last = None;
-    for (k, (pre, press_in)) in approaches.iter().enumerate() {
-        let config = RrtConfig {
-            seed,
-            // An iteration budget, not a time limit: the run stays reproducible.
-            max_iterations: if k == 0 { 8000 } else { 4000 },
-            ..RrtConfig::default()
-        };
-        match rrt_connect(&closed, pusher, q_now, pre, &config) {
-            Ok(path) => {
-                found = Some((path, press_in.clone()));
-                break;
-            }
-            Err(e) => {
-                log_no_path(&closed, pusher, q_now, pre, "TumblePush approach", &e);
-                last = Some(e);
-            }
+    // One RRT-Connect to the set of poses behind the face (every IK branch found): the goal
+    // tree grows from all of them, so the search ends at whichever the arm can get to. An
+    // iteration budget, not a time limit: the run stays reproducible.
+    let config = RrtConfig {
+        seed,
+        max_iterations: APPROACH_ITERATIONS,
+        ..RrtConfig::default()
+    };
+    let goals: Vec<_> = approaches.iter().map(|a| a.0).collect();
+    let (path, k) = rrt_connect_to_set(&closed, pusher, q_now, &goals, &config).map_err(|e| {
+        log_no_path(&closed, pusher, q_now, &goals[0], "TumblePush approach", &e);
+        SkillError::NoPath {
+            arm: pusher,
+            what: "the pushing face",
+            reason: e,
         }
-    }
-    let (path, press_in) = found.ok_or_else(|| SkillError::NoPath {
-        arm: pusher,
-        what: "the pushing face",
-        reason: last.unwrap_or(PlanError::InvalidInput("no approach tried".into())),
     })?;
+    let press_in = approaches[k].1.clone();
     let transfer = time_parameterize(&path, 0.5)?;
     Ok((transfer, press_in))
 }
@@ -159,7 +170,10 @@ pub type Samples = Vec<(f64, Joints)>;
 
 /// A planned push (see [`plan_push`]).
 pub struct PlannedPush {
+    /// What this push carries out: the plan up to its first lift-off.
     pub plan: TumblePlan,
+    /// The plan over the whole turn, from the same start.
+    pub whole: TumblePlan,
     /// The push's pace: the plan's times × this.
     pub slow: f64,
     pub push: Samples,
@@ -260,6 +274,7 @@ mod tests {
             push,
             profile: resample(&profile, 0.1),
             slow,
+            whole: plan.clone(),
             plan,
         }
     }

@@ -70,6 +70,132 @@ fn brute_force(problem: &SequenceProblem) -> Option<f64> {
     }
 }
 
+/// The cost of `seq` with lift-offs allowed where `problem.lift_off` says (a step past the
+/// speed limit is a lift-off there, and its jump constrains no turn), or `None` when it is not
+/// admissible; written directly from the definition, step by step.
+fn cost_with_lift_offs(problem: &SequenceProblem, seq: &[usize]) -> Option<(f64, usize)> {
+    let p: Vec<Vector2<f64>> = seq
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| problem.positions[i][j])
+        .collect();
+    if seq
+        .iter()
+        .enumerate()
+        .any(|(i, &j)| !problem.costs[i][j].is_finite())
+    {
+        return None;
+    }
+    let too_long = |d: &Vector2<f64>| {
+        problem
+            .max_step
+            .is_some_and(|max| d.norm() > max * (1.0 + 1e-9) + 1e-12)
+    };
+    // Each step's displacement, or None for a lift-off's jump.
+    let mut steps: Vec<Option<Vector2<f64>>> = Vec::new();
+    let mut jumps = 0;
+    for i in 0..seq.len() - 1 {
+        let d = p[i + 1] - p[i];
+        if too_long(&d) {
+            if !problem.lift_off.get(i).copied().unwrap_or(false) {
+                return None;
+            }
+            jumps += 1;
+            steps.push(None);
+        } else {
+            steps.push(Some(d));
+        }
+    }
+    if let Some(gamma) = problem.max_turn {
+        for w in steps.windows(2) {
+            let (Some(a), Some(b)) = (w[0], w[1]) else {
+                continue;
+            };
+            if a.norm() < 1e-9 || b.norm() < 1e-9 {
+                continue;
+            }
+            let c = a.dot(&b) / (a.norm() * b.norm());
+            if c.clamp(-1.0, 1.0).acos() > gamma + 1e-9 {
+                return None;
+            }
+        }
+    }
+    let cost: f64 = seq
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| problem.costs[i][j])
+        .sum();
+    Some((cost, jumps))
+}
+
+/// Where the fingertip may lift off stops the speed limit from blocking the push: the DP finds
+/// the sequence with the fewest lift-offs and, among those, the least cost — against every
+/// sequence.
+#[test]
+fn lift_offs_are_taken_only_where_needed_and_the_dp_stays_optimal() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let (mut with_jumps, mut solved) = (0, 0);
+    for case in 0..1200 {
+        let (costs, positions, max_step, max_turn) = random_instance(&mut rng);
+        let n = costs.len();
+        let lift_off: Vec<bool> = (0..n - 1).map(|_| rng.random_bool(0.4)).collect();
+        let problem = SequenceProblem {
+            costs: &costs,
+            positions: &positions,
+            max_step,
+            max_turn,
+            lift_off: &lift_off,
+        };
+        let m = costs[0].len();
+        let mut best: Option<(usize, f64)> = None;
+        let mut seq = vec![0; n];
+        'all: loop {
+            if let Some((cost, jumps)) = cost_with_lift_offs(&problem, &seq) {
+                let key = (jumps, cost);
+                if best.is_none_or(|b| key.0 < b.0 || (key.0 == b.0 && key.1 < b.1)) {
+                    best = Some(key);
+                }
+            }
+            let mut i = n;
+            loop {
+                if i == 0 {
+                    break 'all;
+                }
+                i -= 1;
+                seq[i] += 1;
+                if seq[i] < m {
+                    break;
+                }
+                seq[i] = 0;
+            }
+        }
+        match (problem.solve(), best) {
+            (Ok(s), Some((jumps, cost))) => {
+                solved += 1;
+                let (dp_cost, dp_jumps) =
+                    cost_with_lift_offs(&problem, &s.points).expect("admissible");
+                assert_eq!(dp_jumps, jumps, "case {case}: lift-offs");
+                assert_eq!(problem.lift_offs(&s.points).len(), jumps, "case {case}");
+                assert!(
+                    (dp_cost - cost).abs() < 1e-9,
+                    "case {case}: {dp_cost} vs {cost}"
+                );
+                assert!(
+                    (s.cost - cost).abs() < 1e-9,
+                    "case {case}: the cost has no penalty"
+                );
+                with_jumps += usize::from(jumps > 0);
+            }
+            (Err(_), None) => {}
+            (dp, brute) => panic!("case {case}: dp {dp:?}, exhaustive {brute:?}"),
+        }
+    }
+    assert!(
+        solved > 300 && with_jumps > 20,
+        "{solved} solved, {with_jumps} with lift-offs"
+    );
+}
+
 /// Costs, positions, max step and max turn of a sequence problem.
 type Instance = (
     Vec<Vec<f64>>,
@@ -117,6 +243,7 @@ fn dp_is_optimal_against_exhaustive_search() {
             positions: &positions,
             max_step,
             max_turn,
+            lift_off: &[],
         };
         match (problem.solve(), brute_force(&problem)) {
             (Ok(seq), Some(best)) => {
@@ -185,6 +312,7 @@ fn a_blocked_speed_constraint_is_named() {
         positions: &positions,
         max_step: Some(0.03),
         max_turn: None,
+        lift_off: &[],
     };
     let Err(Blocked { step, block }) = problem.solve() else {
         panic!("blocked expected")
@@ -217,6 +345,7 @@ fn a_blocked_direction_constraint_is_named() {
         positions: &positions,
         max_step: None,
         max_turn: Some(20f64.to_radians()),
+        lift_off: &[],
     };
     let Err(Blocked { step, block }) = problem.solve() else {
         panic!("blocked expected")
@@ -233,6 +362,7 @@ fn a_blocked_direction_constraint_is_named() {
     // Without the direction constraint the same instance has a sequence.
     let free = SequenceProblem {
         max_turn: None,
+        lift_off: &[],
         ..problem
     };
     assert_eq!(free.solve().expect("sequence").points, vec![0, 2, 0]);

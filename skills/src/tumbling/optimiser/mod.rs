@@ -91,6 +91,10 @@
 //! programming over pairs of consecutive points ([`SequenceProblem`]). The pushing arm's
 //! kinematic check runs lazily along the optimum; a rejected (step, point) is excluded and the
 //! next best sequence is found.
+//! Where the rope alone holds the plate (a hold-only instant) the fingertip may lift off and land
+//! elsewhere at the next instant, at a cost above any sequence's forces: the plan lifts off only
+//! where no continuous sequence exists ([`TumblePlan::lift_offs`]; the push is carried out to the
+//! first and planned again from there).
 //!
 //! Candidates that the speed constraint alone keeps off every sequence are not solved, and the
 //! instants' force problems run on `threads` workers; neither changes the plan.
@@ -110,6 +114,6 @@ pub use force::{ForceFailure, ForceSolver, ForceState, RopeState};
 pub use plan::{PushInstant, RopeAction, TumblePlan};
 pub use planner::{PushCandidate, TumblePlanner, plan_tumble};
 pub use pose::{ContactEdge, PlatePose, cross2};
-pub use sequence::{Blocked, Sequence, SequenceProblem};
+pub use sequence::{Blocked, LIFT_OFF_COST, Sequence, SequenceProblem};
 pub use settings::TumbleSettings;
 pub use site::TumbleSite;

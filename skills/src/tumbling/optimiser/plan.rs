@@ -91,9 +91,30 @@ pub struct TumblePlan {
     pub sequence_solves: usize,
     /// `(step, candidate)` pairs the kinematic check rejected.
     pub rejected: Vec<(usize, usize)>,
+    /// Instants after which the fingertip lifts off and lands elsewhere on the face: the rope
+    /// alone holds the plate there, and no continuous sequence reaches the next instant's
+    /// usable points (a push ends at the first; the rest is planned again from there).
+    #[serde(default)]
+    pub lift_offs: Vec<usize>,
 }
 
 impl TumblePlan {
+    /// The push up to its first lift-off (the whole plan if it has none): what one stretch of
+    /// fingertip contact carries out.
+    pub fn until_lift_off(&self) -> TumblePlan {
+        let mut part = self.clone();
+        if let Some(&k) = self.lift_offs.first() {
+            part.instants.truncate(k + 1);
+            part.lift_offs.clear();
+            part.max_push_force = part
+                .instants
+                .iter()
+                .map(PushInstant::max_push_force)
+                .fold(0.0, f64::max);
+        }
+        part
+    }
+
     /// Distances between consecutive contact points (m, world).
     pub fn step_lengths(&self) -> Vec<f64> {
         self.instants

@@ -37,6 +37,8 @@ pub struct PushCandidate {
 /// The outcome of the lazily checked sequence search.
 struct Search {
     sequence: Sequence,
+    /// Instants after which the sequence lifts the fingertip off.
+    lift_offs: Vec<usize>,
     /// Sequence searches run.
     solves: usize,
     /// `(step, candidate)` pairs the check rejected.
@@ -212,6 +214,7 @@ impl TumblePlanner {
             solver_runs: self.forces.solver_runs() - runs_before + extra_runs,
             sequence_solves: search.solves,
             rejected: search.rejected,
+            lift_offs: search.lift_offs,
         };
         debug!(
             instants = plan.instants.len(),
@@ -245,6 +248,11 @@ impl TumblePlanner {
                     .collect()
             })
             .collect();
+        // The fingertip may lift off where the rope alone holds the plate — never at the first
+        // instant (each stretch of a push makes headway) nor into the last.
+        let lift_off: Vec<bool> = (0..tables.len().saturating_sub(2))
+            .map(|i| i >= 1 && tables[i].rope == RopeAction::HoldOnly)
+            .collect();
         let mut verified = vec![vec![false; faces.len()]; tables.len()];
         let mut rejected = Vec::new();
         let mut solves = 0;
@@ -255,6 +263,7 @@ impl TumblePlanner {
                 positions,
                 max_step: self.settings.max_step(),
                 max_turn: self.settings.max_turn(),
+                lift_off: &lift_off,
             };
             let sequence = problem.solve().map_err(|b| TumbleError::NoSequence {
                 step: b.step,
@@ -275,6 +284,7 @@ impl TumblePlanner {
                 }
             }
             return Ok(Search {
+                lift_offs: problem.lift_offs(&sequence.points),
                 sequence,
                 solves,
                 rejected,

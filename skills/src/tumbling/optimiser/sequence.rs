@@ -6,6 +6,12 @@
 //! at i): `V_i(k, j) = c_i(j) + min_l { V_{i−1}(l, k) : turn(l → k → j) ≤ γ }`, over pairs whose
 //! step |p_i(j) − p_{i−1}(k)| ≤ v_max·Δt. It is exact over the discretised face, in
 //! O(N·M³) time for N instants and M candidates (a few hundred microseconds for 11 × 40).
+//!
+//! At an instant where the rope alone holds the plate the fingertip may lift off and land
+//! anywhere at the next instant ([`SequenceProblem::lift_off`]): that step is free of the speed
+//! constraint, and its jump constrains no turn. Each lift-off costs [`LIFT_OFF_COST`], more than
+//! any sequence's forces, so a sequence lifts off only where no continuous one exists, and as
+//! rarely as it can.
 
 use nalgebra::Vector2;
 
@@ -13,6 +19,10 @@ use super::error::SequenceBlock;
 
 /// Displacements shorter than this (m) have no direction: they constrain no turn.
 const STILL: f64 = 1e-9;
+
+/// What one lift-off adds to a sequence's cost: above any sum of instant costs (N², at most a
+/// few thousand), so fewer lift-offs always win.
+pub const LIFT_OFF_COST: f64 = 1e7;
 
 /// A sequence problem: per instant, each candidate's cost and position.
 #[derive(Clone, Copy, Debug)]
@@ -25,6 +35,10 @@ pub struct SequenceProblem<'a> {
     pub max_step: Option<f64>,
     /// Largest angle (rad) between consecutive displacements; `None` disables the constraint.
     pub max_turn: Option<f64>,
+    /// `lift_off[i]`: the fingertip may leave the face at instant i and land anywhere at
+    /// instant i + 1 (the rope alone holds the plate at i). Shorter than the instants: the
+    /// rest do not.
+    pub lift_off: &'a [bool],
 }
 
 /// A chosen candidate per instant and the summed cost.
@@ -48,10 +62,12 @@ struct Transition {
     /// Its length (m).
     length: Vec<f64>,
     m_cur: usize,
+    /// The fingertip may lift off before this step (any length; a jump has no direction).
+    free: bool,
 }
 
 impl Transition {
-    fn new(before: &[Vector2<f64>], after: &[Vector2<f64>]) -> Self {
+    fn new(before: &[Vector2<f64>], after: &[Vector2<f64>], free: bool) -> Self {
         let mut unit = Vec::with_capacity(before.len() * after.len());
         let mut length = Vec::with_capacity(unit.capacity());
         for p in before {
@@ -66,6 +82,7 @@ impl Transition {
             unit,
             length,
             m_cur: after.len(),
+            free,
         }
     }
 
@@ -78,6 +95,45 @@ impl SequenceProblem<'_> {
     fn step_ok(&self, length: f64) -> bool {
         self.max_step
             .is_none_or(|max| length <= max * (1.0 + 1e-9) + 1e-12)
+    }
+
+    /// Whether step `at` of `tr` is a lift-off: longer than the speed limit allows, before an
+    /// instant the fingertip may land at anew.
+    fn jumps(&self, tr: &Transition, at: usize) -> bool {
+        tr.free && !self.step_ok(tr.length[at])
+    }
+
+    /// Step `at` of `tr` as the turn constraint sees it: a jump has no direction.
+    fn motion(&self, tr: &Transition, at: usize) -> (Vector2<f64>, f64) {
+        if self.jumps(tr, at) {
+            (Vector2::zeros(), 0.0)
+        } else {
+            (tr.unit[at], tr.length[at])
+        }
+    }
+
+    /// The cost step `at` of `tr` adds besides its instant's: a lift-off's, or nothing; `None`
+    /// when the speed constraint forbids the step.
+    fn step_cost(&self, tr: &Transition, at: usize) -> Option<f64> {
+        if self.step_ok(tr.length[at]) {
+            Some(0.0)
+        } else if tr.free {
+            Some(LIFT_OFF_COST)
+        } else {
+            None
+        }
+    }
+
+    /// The instants after which the chosen sequence lifts off.
+    pub fn lift_offs(&self, points: &[usize]) -> Vec<usize> {
+        (0..points.len().saturating_sub(1))
+            .filter(|&i| {
+                self.lift_off.get(i).copied().unwrap_or(false) && {
+                    let d = self.positions[i + 1][points[i + 1]] - self.positions[i][points[i]];
+                    !self.step_ok(d.norm())
+                }
+            })
+            .collect()
     }
 
     fn turn_ok(&self, cos_max: f64, a: (Vector2<f64>, f64), b: (Vector2<f64>, f64)) -> bool {
@@ -112,7 +168,10 @@ impl SequenceProblem<'_> {
         }
         let cos_max = self.max_turn.map_or(-1.0, f64::cos);
         let transitions: Vec<Transition> = (1..n)
-            .map(|i| Transition::new(&self.positions[i - 1], &self.positions[i]))
+            .map(|i| {
+                let free = self.lift_off.get(i - 1).copied().unwrap_or(false);
+                Transition::new(&self.positions[i - 1], &self.positions[i], free)
+            })
             .collect();
 
         // Step 1: V_1(k, j) = c_0(k) + c_1(j).
@@ -121,8 +180,8 @@ impl SequenceProblem<'_> {
         let mut value = vec![f64::INFINITY; m0 * m1];
         for k in (0..m0).filter(|&k| usable(0, k)) {
             for j in (0..m1).filter(|&j| usable(1, j)) {
-                if self.step_ok(tr.length[tr.at(k, j)]) {
-                    value[tr.at(k, j)] = self.costs[0][k] + self.costs[1][j];
+                if let Some(extra) = self.step_cost(tr, tr.at(k, j)) {
+                    value[tr.at(k, j)] = self.costs[0][k] + self.costs[1][j] + extra;
                 }
             }
         }
@@ -156,16 +215,15 @@ impl SequenceProblem<'_> {
                 preds.sort_by(|a, b| a.0.total_cmp(&b.0));
                 for j in (0..m_cur).filter(|&j| usable(i, j)) {
                     let out = now.at(k, j);
-                    if !self.step_ok(now.length[out]) {
+                    let Some(extra) = self.step_cost(now, out) else {
                         continue;
-                    }
-                    let b = (now.unit[out], now.length[out]);
+                    };
+                    let b = self.motion(now, out);
                     let found = preds.iter().find(|&&(_, l)| {
-                        let into = before.at(l, k);
-                        self.turn_ok(cos_max, (before.unit[into], before.length[into]), b)
+                        self.turn_ok(cos_max, self.motion(before, before.at(l, k)), b)
                     });
                     if let Some(&(v, l)) = found {
-                        next[out] = v + self.costs[i][j];
+                        next[out] = v + self.costs[i][j] + extra;
                         back[out] = l as u32;
                     }
                 }
