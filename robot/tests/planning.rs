@@ -181,7 +181,7 @@ fn rrt_connect_solves_every_transfer_problem_on_every_seed() {
 #[test]
 fn rrt_connect_to_a_goal_set_reaches_one_of_its_free_goals() {
     let problems = problems();
-    let mut scene = PlanningScene::new(robot());
+    let scene = PlanningScene::new(robot());
     let (name, arm, _, _, start, goal) = problems
         .iter()
         .find(|p| !p.2 && !p.3)
