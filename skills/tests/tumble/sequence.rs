@@ -5,74 +5,10 @@ use nalgebra::Vector2;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// Whether a sequence satisfies both constraints, written directly from the paper's
-/// eqs. (opsspeed) and (oppushdir).
-fn admissible(problem: &SequenceProblem, seq: &[usize]) -> bool {
-    let p: Vec<Vector2<f64>> = seq
-        .iter()
-        .enumerate()
-        .map(|(i, &j)| problem.positions[i][j])
-        .collect();
-    if seq
-        .iter()
-        .enumerate()
-        .any(|(i, &j)| !problem.costs[i][j].is_finite())
-    {
-        return false;
-    }
-    let steps: Vec<Vector2<f64>> = p.windows(2).map(|w| w[1] - w[0]).collect();
-    if let Some(max) = problem.max_step
-        && steps.iter().any(|d| d.norm() > max * (1.0 + 1e-9) + 1e-12)
-    {
-        return false;
-    }
-    if let Some(gamma) = problem.max_turn {
-        for w in steps.windows(2) {
-            if w[0].norm() < 1e-9 || w[1].norm() < 1e-9 {
-                continue;
-            }
-            let c = w[0].dot(&w[1]) / (w[0].norm() * w[1].norm());
-            if c.clamp(-1.0, 1.0).acos() > gamma + 1e-9 {
-                return false;
-            }
-        }
-    }
-    true
-}
-
-fn brute_force(problem: &SequenceProblem) -> Option<f64> {
-    let n = problem.costs.len();
-    let m = problem.costs[0].len();
-    let mut best: Option<f64> = None;
-    let mut seq = vec![0; n];
-    loop {
-        if admissible(problem, &seq) {
-            let cost: f64 = seq
-                .iter()
-                .enumerate()
-                .map(|(i, &j)| problem.costs[i][j])
-                .sum();
-            best = Some(best.map_or(cost, |b: f64| b.min(cost)));
-        }
-        // next sequence in lexicographic order
-        let mut i = n;
-        loop {
-            if i == 0 {
-                return best;
-            }
-            i -= 1;
-            seq[i] += 1;
-            if seq[i] < m {
-                break;
-            }
-            seq[i] = 0;
-        }
-    }
-}
-
-/// The cost of `seq` with lift-offs allowed where `problem.lift_off` says (a step past the
-/// speed limit is a lift-off there, and its jump constrains no turn), or `None` when it is not
-/// admissible; written directly from the definition, step by step.
+/// The cost of `seq` and its lift-offs, or `None` when it is not admissible — written directly
+/// from the paper's eqs. (opsspeed) and (oppushdir), step by step: a step past the speed limit
+/// is a lift-off where `problem.lift_off` allows one (its jump constrains no turn), else the
+/// sequence is not admissible.
 fn cost_with_lift_offs(problem: &SequenceProblem, seq: &[usize]) -> Option<(f64, usize)> {
     let p: Vec<Vector2<f64>> = seq
         .iter()
@@ -128,6 +64,40 @@ fn cost_with_lift_offs(problem: &SequenceProblem, seq: &[usize]) -> Option<(f64,
     Some((cost, jumps))
 }
 
+/// Every sequence of `n` candidates out of `m` each, in lexicographic order.
+fn every_sequence(n: usize, m: usize, mut f: impl FnMut(&[usize])) {
+    let mut seq = vec![0; n];
+    loop {
+        f(&seq);
+        let mut i = n;
+        loop {
+            if i == 0 {
+                return;
+            }
+            i -= 1;
+            seq[i] += 1;
+            if seq[i] < m {
+                break;
+            }
+            seq[i] = 0;
+        }
+    }
+}
+
+/// The best admissible sequence by exhaustive search: the fewest lift-offs, then the least
+/// cost, as `(lift-offs, cost)`.
+fn brute_force(problem: &SequenceProblem) -> Option<(usize, f64)> {
+    let mut best: Option<(usize, f64)> = None;
+    every_sequence(problem.costs.len(), problem.costs[0].len(), |seq| {
+        if let Some((cost, jumps)) = cost_with_lift_offs(problem, seq)
+            && best.is_none_or(|b| jumps < b.0 || (jumps == b.0 && cost < b.1))
+        {
+            best = Some((jumps, cost));
+        }
+    });
+    best
+}
+
 /// Where the fingertip may lift off stops the speed limit from blocking the push: the DP finds
 /// the sequence with the fewest lift-offs and, among those, the least cost — against every
 /// sequence.
@@ -146,30 +116,7 @@ fn lift_offs_are_taken_only_where_needed_and_the_dp_stays_optimal() {
             max_turn,
             lift_off: &lift_off,
         };
-        let m = costs[0].len();
-        let mut best: Option<(usize, f64)> = None;
-        let mut seq = vec![0; n];
-        'all: loop {
-            if let Some((cost, jumps)) = cost_with_lift_offs(&problem, &seq) {
-                let key = (jumps, cost);
-                if best.is_none_or(|b| key.0 < b.0 || (key.0 == b.0 && key.1 < b.1)) {
-                    best = Some(key);
-                }
-            }
-            let mut i = n;
-            loop {
-                if i == 0 {
-                    break 'all;
-                }
-                i -= 1;
-                seq[i] += 1;
-                if seq[i] < m {
-                    break;
-                }
-                seq[i] = 0;
-            }
-        }
-        match (problem.solve(), best) {
+        match (problem.solve(), brute_force(&problem)) {
             (Ok(s), Some((jumps, cost))) => {
                 solved += 1;
                 let (dp_cost, dp_jumps) =
@@ -246,18 +193,10 @@ fn dp_is_optimal_against_exhaustive_search() {
             lift_off: &[],
         };
         match (problem.solve(), brute_force(&problem)) {
-            (Ok(seq), Some(best)) => {
+            (Ok(seq), Some((0, best))) => {
                 solved += 1;
-                assert!(
-                    admissible(&problem, &seq.points),
-                    "case {case}: inadmissible"
-                );
-                let cost: f64 = seq
-                    .points
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &j)| costs[i][j])
-                    .sum();
+                let (cost, _) = cost_with_lift_offs(&problem, &seq.points)
+                    .unwrap_or_else(|| panic!("case {case}: inadmissible"));
                 assert!((cost - seq.cost).abs() < 1e-9);
                 assert!(
                     (seq.cost - best).abs() < 1e-9,
